@@ -1,0 +1,1 @@
+"""Symbolic stage: energies -> Lagrange equations -> code (needs sympy, jinja2)."""

@@ -1,0 +1,134 @@
+"""Simply supported Euler-Bernoulli beam, Galerkin with sine modes (paper eq. 2).
+
+    y(x, t) = sum_i phi_i(x) q_i(t),   phi_i(x) = sqrt(2/L) sin(i pi x / L)
+    Omega_i = int rho phi_i^2 dx,  Pi_i = int EI phi_i''^2 dx,  c_i = int c phi_i^2 dx
+
+The beam enters the equations only through the contact points xi_k(t), where the
+mode shapes are named inputs phi_i(xi_k), phi_i'(xi_k). Two forms of the same beam:
+
+- `explicit(n)`: modes 1..n, each its own coordinate (the reference; used by tests
+  and to print the matrices of eq. 8);
+- `generic()`: one representative mode i plus, at each contact, the rest of the modal
+  sum as a symbol. Lagrange's equations then give the equation of mode i for any i,
+  and the vehicle equations in terms of the contact sums y(xi_k), dy/dt, dy/dx; the
+  kernel evaluates them with loops over modes, so its cost is linear in n.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cache
+
+import sympy as sp
+
+from .notation import coordinate, parameters, symbol, u_dot
+
+x = symbol("x")
+mode = sp.Symbol("i", integer=True, positive=True)
+L, EI, rho, c = parameters(r"L EI:EI rho:\rho c")
+
+
+def mode_shape(i, at=x) -> sp.Expr:
+    """phi_i(x) = sqrt(2/L) sin(i pi x / L), orthonormal on [0, L]."""
+    return sp.sqrt(2 / L) * sp.sin(i * sp.pi * at / L)
+
+
+@cache
+def modal_properties(i=mode) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """(Omega_i, Pi_i, c_i): modal mass, stiffness and damping of mode i, by integration."""
+    phi = mode_shape(i)
+    integral = lambda f: sp.simplify(sp.integrate(f, (x, 0, L)))  # noqa: E731
+    return (
+        integral(rho * phi**2),
+        integral(EI * sp.diff(phi, x, 2) ** 2),
+        integral(c * phi**2),
+    )
+
+
+@dataclass
+class ContactPoint:
+    """The beam seen from contact k: its flag and the deflection under it."""
+
+    flag: sp.Symbol  # Lambda_k: 1 while the contact is on the bridge
+    deflection: sp.Expr  # y(xi_k, t)
+    # rates of the beam's symbols at this contact, for the two readings of d/dt:
+    total_rates: dict = field(default_factory=dict)  # convective term included (eq. 10)
+    partial_rates: dict = field(default_factory=dict)  # mode shapes frozen (App. A.5)
+    mode_shape: sp.Symbol | None = None  # generic form: phi_i(xi_k) of the mode i
+    mode_slope: sp.Symbol | None = None  # generic form: phi_i'(xi_k)
+
+
+@dataclass
+class Beam:
+    coordinates: list
+    speeds: list
+    accelerations: list
+    kinetic: sp.Expr
+    potential: sp.Expr
+    dissipation: sp.Expr
+    contacts: list[ContactPoint]
+    # generic form only: contact sums as symbols and the substitution that restores them
+    sums: dict = field(default_factory=dict)  # name -> list over contacts of symbols
+    restore: dict = field(default_factory=dict)  # remainder symbol -> sum - own term
+
+    @property
+    def rates(self) -> dict:
+        """Rates of the modal coordinates (q -> q', q' -> q'')."""
+        return dict(zip(self.coordinates + self.speeds, self.speeds + self.accelerations,
+                        strict=True))
+
+
+def _flag(k):
+    return symbol(f"Lambda_{k}", rf"\Lambda_{{{k}}}")
+
+
+def explicit(n: int, n_contacts: int) -> Beam:
+    """Modes 1..n as coordinates q_1..q_n; mode shapes at contacts as inputs."""
+    q, qd, qdd = zip(*[coordinate(f"q_{j}", f"q_{{{j}}}") for j in range(1, n + 1)], strict=True)
+    T = V = R = sp.S.Zero
+    for j in range(1, n + 1):
+        Om, Pi, cj = modal_properties(j)
+        T += Om * qd[j - 1] ** 2 / 2
+        V += Pi * q[j - 1] ** 2 / 2
+        R += cj * qd[j - 1] ** 2 / 2
+    contacts = []
+    for k in range(1, n_contacts + 1):
+        phi = [symbol(f"phi_{j}_{k}", rf"\phi_{{{j}}}(\xi_{{{k}}})") for j in range(1, n + 1)]
+        dphi = [symbol(f"dphi_{j}_{k}", rf"\phi'_{{{j}}}(\xi_{{{k}}})") for j in range(1, n + 1)]
+        contacts.append(ContactPoint(
+            flag=_flag(k),
+            deflection=sum(p * qj for p, qj in zip(phi, q, strict=True)),
+            total_rates={p: dp * u_dot for p, dp in zip(phi, dphi, strict=True)},
+            partial_rates={p: sp.S.Zero for p in phi},
+        ))
+    return Beam(list(q), list(qd), list(qdd), T, V, R, contacts)
+
+
+def generic(n_contacts: int) -> Beam:
+    """Mode i (any i) as the coordinate; the other modes enter as a remainder per contact."""
+    q, qd, qdd = coordinate("q_i", "q_{i}")
+    Om, Pi, ci = modal_properties(mode)
+    contacts, sums, restore = [], {"deflection": [], "velocity": [], "slope": []}, {}
+    for k in range(1, n_contacts + 1):
+        phi = symbol(f"phi_{k}", rf"\phi_{{i}}(\xi_{{{k}}})")
+        dphi = symbol(f"dphi_{k}", rf"\phi'_{{i}}(\xi_{{{k}}})")
+        # contact sums over all modes: y(xi_k), dy/dt(xi_k), dy/dx(xi_k)
+        Y = symbol(f"deflection_{k}", rf"y(\xi_{{{k}}})")
+        Yt = symbol(f"velocity_{k}", rf"\partial_t y(\xi_{{{k}}})")
+        Yx = symbol(f"slope_{k}", rf"\partial_x y(\xi_{{{k}}})")
+        # and the same sums without mode i
+        Yr, Yrt, Yrx = (symbol(f"{s.name}_rest") for s in (Y, Yt, Yx))
+        contacts.append(ContactPoint(
+            flag=_flag(k),
+            deflection=phi * q + Yr,
+            total_rates={phi: dphi * u_dot, Yr: Yrt + u_dot * Yrx},
+            partial_rates={phi: sp.S.Zero, Yr: Yrt},
+            mode_shape=phi,
+            mode_slope=dphi,
+        ))
+        sums["deflection"].append(Y)
+        sums["velocity"].append(Yt)
+        sums["slope"].append(Yx)
+        restore.update({Yr: Y - phi * q, Yrt: Yt - phi * qd, Yrx: Yx - dphi * q})
+    return Beam([q], [qd], [qdd], Om * qd**2 / 2, Pi * q**2 / 2, ci * qd**2 / 2,
+                contacts, sums, restore)

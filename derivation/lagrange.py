@@ -1,0 +1,114 @@
+"""Lagrange's equations with a Rayleigh dissipation function (paper eq. 5).
+
+For every generalized coordinate q_j with speed q_j':
+
+    d/dt(dT/dq_j') - dT/dq_j + dV/dq_j + dR/dq_j' = Q_j
+
+Coordinates, speeds and the time-varying inputs (contact flags, mode shapes at the
+contact points, road height, vehicle speed) are plain SymPy symbols; their time
+derivatives are given by a table of rates, so the chain rule is explicit:
+d/dt f(s_1, s_2, ...) = sum_k df/ds_k * rate(s_k).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+
+def time_derivative(expr: sp.Expr, rates: dict[sp.Symbol, sp.Expr]) -> sp.Expr:
+    """Total time derivative of `expr` by the chain rule over the symbols in `rates`."""
+    free = expr.free_symbols
+    return sp.Add(*[sp.diff(expr, s) * rate for s, rate in rates.items() if s in free])
+
+
+def lagrange_equations(
+    kinetic: sp.Expr,
+    potential: sp.Expr,
+    dissipation: sp.Expr,
+    coordinates: list[sp.Symbol],
+    speeds: list[sp.Symbol],
+    rates: dict[sp.Symbol, sp.Expr],
+    forces: list[sp.Expr] | None = None,
+) -> list[sp.Expr]:
+    """Residuals E_j of eq. (5); the equations of motion are E_j = 0."""
+    forces = forces or [sp.S.Zero] * len(coordinates)
+    residuals = []
+    for q, qd, Q in zip(coordinates, speeds, forces, strict=True):
+        momentum = sp.diff(kinetic, qd)
+        residuals.append(
+            time_derivative(momentum, rates)
+            - sp.diff(kinetic, q)
+            + sp.diff(potential, q)
+            + sp.diff(dissipation, qd)
+            - Q
+        )
+    return residuals
+
+
+def linear_form(residuals, accelerations, speeds, coordinates):
+    """Split residuals linear in (x'', x', x) into M x'' + C x' + K x - F.
+
+    Returns (M, C, K, F) as SymPy matrices; raises ValueError if a residual is not
+    linear in the states (the kernel template integrates linear systems, eq. 8).
+    """
+    E = sp.Matrix(residuals)
+    M = E.jacobian(accelerations)
+    C = E.jacobian(speeds)
+    K = E.jacobian(coordinates)
+    states = list(accelerations) + list(speeds) + list(coordinates)
+    F = -E.subs({s: 0 for s in states})
+    check = (M * sp.Matrix(accelerations) + C * sp.Matrix(speeds) + K * sp.Matrix(coordinates)
+             - F - E)
+    if any(sp.expand(c) != 0 for c in check):
+        raise ValueError("equations of motion are not linear in the states")
+    return M, C, K, F
+
+
+def static_equilibrium(potential, coordinates, at_rest: dict) -> dict:
+    """Coordinates q* with dV/dq = 0 when the inputs take the values `at_rest`.
+
+    With gravity in V this is the sag of the vehicle on a rigid, smooth road; shifting
+    q -> q* + q measures the coordinates from static equilibrium (paper eq. 3).
+    """
+    if not coordinates:
+        return {}
+    gradient = sp.Matrix([sp.diff(potential, q).subs(at_rest) for q in coordinates])
+    stiffness = gradient.jacobian(coordinates)
+    load = -gradient.subs({q: 0 for q in coordinates})
+    solutions = sp.linsolve((stiffness, load), coordinates)
+    if len(solutions) != 1:
+        raise ValueError("the potential has no unique static equilibrium")
+    (solution,) = solutions
+    if any(s.free_symbols & set(coordinates) for s in solution):
+        raise ValueError("the potential has no unique static equilibrium")
+    return {q: sp.factor(s) for q, s in zip(coordinates, solution, strict=True)}
+
+
+def shift_to_equilibrium(residual, static: dict, states, inputs) -> sp.Expr:
+    """E(q* + q) written as (terms in the states) + simplified input-only terms.
+
+    The residuals are affine in the states, so the shift q -> q* + q adds
+    sum_q dE/dq q* to the state-free part E0(inputs) and changes nothing else. Each
+    coefficient of E0 is simplified, so that the weight cancels against the static
+    spring forces exactly (leaving e.g. f_s1 Lambda_1 phi_i(xi_1) in eq. 7).
+    """
+    residual = sp.expand(residual)
+    slopes = {s: sp.diff(residual, s) for s in states}
+    if any(slope.free_symbols & set(states) for slope in slopes.values()):
+        raise ValueError("equations of motion are not linear in the states")
+    dynamic = sp.Add(*[slope * s for s, slope in slopes.items()])
+    free = residual.subs({s: 0 for s in states})
+    free = sp.expand(free + sp.Add(*[slopes[q] * q_star for q, q_star in static.items()]))
+    return dynamic + group_terms(free, inputs)
+
+
+def group_terms(expr, symbols) -> sp.Expr:
+    """expr as a sum of monomials in `symbols`, each with a factored coefficient."""
+    expr = sp.expand(expr)
+    symbols = [s for s in symbols if s in expr.free_symbols]
+    if not symbols:
+        return sp.factor(sp.cancel(expr))
+    poly = sp.Poly(expr, *symbols)
+    return sp.Add(*[
+        sp.factor(sp.cancel(coef)) * sp.Mul(*[s**e for s, e in zip(symbols, powers, strict=True)])
+        for powers, coef in poly.terms()])

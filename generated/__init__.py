@@ -1,0 +1,1 @@
+"""Generated Numba kernels (do not edit; run `make generate`)."""

@@ -1,0 +1,410 @@
+# vbi-generated: sha256=c94af8bc8ba0404a7a0adb8520481655438e85ad1dde39e098095721dc2d2bb5
+# GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
+#   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
+#   template: derivation/templates/kernel.py.j2
+#   option:   surface_velocity = total
+#   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
+"""Numba kernels for the 6-DOF half car (body bounce and pitch, two seats, two unsprung masses) on a simply supported beam.
+
+Equations of motion (Lagrange, paper eq. 5), vehicle DOFs from static equilibrium:
+
+    M x'' + C(t) x' + K(t) x = F(t),   i.e.  dX/dt = A(t) X + f(t)   (eq. 8)
+
+State X = [p, q_1..q_n, p', q_1'..q_n'] (eq. A.1), length 2 (N_VEHICLE + n), with
+p = (y_a, theta, y_s1, y_s2, y_t1, y_t2) in m (theta in rad) and q_j the modal
+coordinates in m^(3/2): y(x, t) = sum_j phi_j(x) q_j, phi_j(x) = sqrt(2/L) sin(j pi x / L).
+Vertical quantities are positive upward.
+
+Parameters (one float64 array, in this order, SI units):
+     0  L      [m]
+     1  EI     [N m^2]
+     2  rho    [kg/m]
+     3  c      [N s/m^2]
+     4  u0     [m]
+     5  v      [m/s]
+     6  a      [m/s^2]
+     7  m_a    [kg]
+     8  J      [kg m^2]
+     9  m_s1   [kg]
+    10  m_s2   [kg]
+    11  m_t1   [kg]
+    12  m_t2   [kg]
+    13  b1     [m]
+    14  b2     [m]
+    15  d1     [m]
+    16  d2     [m]
+    17  k1     [N/m]
+    18  k2     [N/m]
+    19  k_t1   [N/m]
+    20  k_t2   [N/m]
+    21  k_s1   [N/m]
+    22  k_s2   [N/m]
+    23  c1     [N s/m]
+    24  c2     [N s/m]
+    25  c_t1   [N s/m]
+    26  c_t2   [N s/m]
+    27  c_s1   [N s/m]
+    28  c_s2   [N s/m]
+    29  g      [m/s^2]
+
+Motion u(t) = u0 + v t + a t^2 / 2; contact k sits at xi_k = u(t) + offset_k with
+offsets (b1, -b2) and is on the bridge (flag Lambda_k = 1) for 0 < xi_k < L.
+Surface velocity: total derivative, eq. (10).
+
+Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
+uniform grid in m read by cubic Hermite interpolation (`road_at`).
+
+Functions: rhs, outputs, rk4 (fused fixed-step loop), contact_flags, road_at, mode_shapes.
+"""
+
+import numba
+import numpy
+
+MODEL = "half_car"
+SURFACE_VELOCITY = "total"
+INPUT_HASH = "c94af8bc8ba0404a7a0adb8520481655438e85ad1dde39e098095721dc2d2bb5"
+SYMPY_VERSION = "1.14.0"
+N_VEHICLE = 6
+N_CONTACTS = 2
+VEHICLE_DOFS = ("y_a", "theta", "y_s1", "y_s2", "y_t1", "y_t2", )
+PARAMETER_NAMES = ("L", "EI", "rho", "c", "u0", "v", "a", "m_a", "J", "m_s1", "m_s2", "m_t1", "m_t2", "b1", "b2", "d1", "d2", "k1", "k2", "k_t1", "k_t2", "k_s1", "k_s2", "c1", "c2", "c_t1", "c_t2", "c_s1", "c_s2", "g", )
+PARAMETER_UNITS = ("m", "N m^2", "kg/m", "N s/m^2", "m", "m/s", "m/s^2", "kg", "kg m^2", "kg", "kg", "kg", "kg", "m", "m", "m", "m", "N/m", "N/m", "N/m", "N/m", "N/m", "N/m", "N s/m", "N s/m", "N s/m", "N s/m", "N s/m", "N s/m", "m/s^2", )
+OUTPUT_NAMES = ("tyre_force_1", "tyre_force_2", "midspan_deflection", )
+
+
+def state_names(n_modes):
+    """Names of the state vector's entries for n modes (order of eq. A.1)."""
+    positions = list(VEHICLE_DOFS) + [f"q_{j}" for j in range(1, n_modes + 1)]
+    return tuple(positions + [f"{name}_dot" for name in positions])
+
+
+
+
+@numba.njit(cache=True)
+def contact_position(t, params, k):
+    """xi_k(t) = u0 + v t + a t^2 / 2 + offset_k, m."""
+    L = params[0]
+    EI = params[1]
+    rho = params[2]
+    c = params[3]
+    u0 = params[4]
+    v = params[5]
+    a = params[6]
+    m_a = params[7]
+    J = params[8]
+    m_s1 = params[9]
+    m_s2 = params[10]
+    m_t1 = params[11]
+    m_t2 = params[12]
+    b1 = params[13]
+    b2 = params[14]
+    d1 = params[15]
+    d2 = params[16]
+    k1 = params[17]
+    k2 = params[18]
+    k_t1 = params[19]
+    k_t2 = params[20]
+    k_s1 = params[21]
+    k_s2 = params[22]
+    c1 = params[23]
+    c2 = params[24]
+    c_t1 = params[25]
+    c_t2 = params[26]
+    c_s1 = params[27]
+    c_s2 = params[28]
+    g = params[29]
+
+    u = u0 + v * t + 0.5 * a * t * t
+    if k == 0:
+        return u + b1
+    if k == 1:
+        return u + -b2
+    return numpy.nan
+
+
+@numba.njit(cache=True)
+def contact_flags(t, params, flags):
+    """Lambda_k(t) = 1 while contact k is on the bridge (0 < xi_k < L), else 0 (eq. 7)."""
+    L = params[0]
+    for k in range(N_CONTACTS):
+        xi = contact_position(t, params, k)
+        flags[k] = 1.0 if 0.0 < xi < L else 0.0
+
+
+@numba.njit(cache=True)
+def road_at(road, x):
+    """(r(x), r'(x)) by cubic Hermite interpolation of the road table; m and m/m."""
+    x0 = road[0]
+    h = road[1]
+    n_points = (road.shape[0] - 2) // 2
+    s = (x - x0) / h
+    if s <= 0.0:
+        return road[2], road[3]
+    if s >= n_points - 1:
+        return road[2 * n_points], road[2 * n_points + 1]
+    j = int(s)
+    tau = s - j
+    r0 = road[2 + 2 * j]
+    d0 = road[3 + 2 * j] * h
+    r1 = road[4 + 2 * j]
+    d1 = road[5 + 2 * j] * h
+    tau2 = tau * tau
+    tau3 = tau2 * tau
+    height = ((2.0 * tau3 - 3.0 * tau2 + 1.0) * r0 + (tau3 - 2.0 * tau2 + tau) * d0
+              + (-2.0 * tau3 + 3.0 * tau2) * r1 + (tau3 - tau2) * d1)
+    slope = ((6.0 * tau2 - 6.0 * tau) * r0 + (3.0 * tau2 - 4.0 * tau + 1.0) * d0
+             + (6.0 * tau - 6.0 * tau2) * r1 + (3.0 * tau2 - 2.0 * tau) * d1) / h
+    return height, slope
+
+
+@numba.njit(cache=True)
+def shape_at(x, L, phi, dphi):
+    """phi_j(x) = sqrt(2/L) sin(j pi x / L) and phi_j'(x), j = 1..len(phi).
+
+    Sine modes of derivation/beam.py, by the angle-addition recurrence (two trig calls
+    for all modes); zero off the bridge.
+    """
+    n = phi.shape[0]
+    if not 0.0 < x < L:
+        for j in range(n):
+            phi[j] = 0.0
+            dphi[j] = 0.0
+        return
+    amplitude = numpy.sqrt(2.0 / L)
+    angle = numpy.pi * x / L
+    s1 = numpy.sin(angle)
+    c1 = numpy.cos(angle)
+    s = s1
+    c = c1
+    for j in range(n):
+        phi[j] = amplitude * s
+        dphi[j] = amplitude * (j + 1) * numpy.pi / L * c
+        s, c = s * c1 + c * s1, c * c1 - s * s1
+
+
+@numba.njit(cache=True)
+def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
+    """dX/dt into dxdt and, if out has room, OUTPUT_NAMES into out (one code path)."""
+    n_modes = phi.shape[1]
+    L = params[0]
+    EI = params[1]
+    rho = params[2]
+    c = params[3]
+    u0 = params[4]
+    v = params[5]
+    a = params[6]
+    m_a = params[7]
+    J = params[8]
+    m_s1 = params[9]
+    m_s2 = params[10]
+    m_t1 = params[11]
+    m_t2 = params[12]
+    b1 = params[13]
+    b2 = params[14]
+    d1 = params[15]
+    d2 = params[16]
+    k1 = params[17]
+    k2 = params[18]
+    k_t1 = params[19]
+    k_t2 = params[20]
+    k_s1 = params[21]
+    k_s2 = params[22]
+    c1 = params[23]
+    c2 = params[24]
+    c_t1 = params[25]
+    c_t2 = params[26]
+    c_s1 = params[27]
+    c_s2 = params[28]
+    g = params[29]
+
+    # motion and contacts
+    u_dot = v + a * t
+    u_ddot = a
+    nq = N_VEHICLE + n_modes
+    for k in range(N_CONTACTS):
+        shape_at(contact_position(t, params, k), L, phi[k], dphi[k])
+    y_a = x[0]
+    y_a_dot = x[nq + 0]
+    theta = x[1]
+    theta_dot = x[nq + 1]
+    y_s1 = x[2]
+    y_s1_dot = x[nq + 2]
+    y_s2 = x[3]
+    y_s2_dot = x[nq + 3]
+    y_t1 = x[4]
+    y_t1_dot = x[nq + 4]
+    y_t2 = x[5]
+    y_t2_dot = x[nq + 5]
+    Lambda_1 = flags[0]
+    r_1, dr_1 = road_at(road, contact_position(t, params, 0))
+    deflection_1 = 0.0
+    velocity_1 = 0.0
+    slope_1 = 0.0
+    Lambda_2 = flags[1]
+    r_2, dr_2 = road_at(road, contact_position(t, params, 1))
+    deflection_2 = 0.0
+    velocity_2 = 0.0
+    slope_2 = 0.0
+    for j in range(n_modes):
+        q_j = x[N_VEHICLE + j]
+        q_j_dot = x[nq + N_VEHICLE + j]
+        deflection_1 += phi[0, j] * q_j
+        velocity_1 += phi[0, j] * q_j_dot
+        slope_1 += dphi[0, j] * q_j
+        deflection_2 += phi[1, j] * q_j
+        velocity_2 += phi[1, j] * q_j_dot
+        slope_2 += dphi[1, j] * q_j
+
+    for j in range(nq):
+        dxdt[j] = x[nq + j]
+    # vehicle accelerations and mode-independent terms (252 operations)
+    term_0 = b1*k1
+    term_1 = d1*k_s1
+    term_2 = b2*k2 + d2*k_s2 - term_0 - term_1
+    term_3 = b1*c1
+    term_4 = c_s1*d1
+    term_5 = b2*c2 + c_s2*d2 - term_3 - term_4
+    term_6 = k_s1*y_s1
+    term_7 = c_s1*y_s1_dot
+    term_8 = c_s2*y_s2_dot + k_s2*y_s2
+    term_9 = b2*c2
+    term_10 = b2*k2
+    term_11 = c_s2*d2
+    term_12 = d2*k_s2
+    term_13 = b1**2
+    term_14 = b2**2
+    term_15 = d1**2
+    term_16 = d2**2
+    term_17 = k_t1*r_1
+    term_18 = Lambda_1*c_t1
+    term_19 = dr_1*u_dot
+    term_20 = slope_1*u_dot
+    term_21 = k_t2*r_2
+    term_22 = Lambda_2*c_t2
+    term_23 = dr_2*u_dot
+    term_24 = slope_2*u_dot
+    term_25 = 1.0/(rho)
+    term_26 = Lambda_1*term_25
+    term_27 = Lambda_1**2*term_25
+    term_28 = c_t1*term_27
+    term_29 = d1*m_s1
+    term_30 = d2*m_s2
+    term_31 = g/(b1 + b2)
+    term_32 = Lambda_2*term_25
+    term_33 = Lambda_2**2*term_25
+    term_34 = c_t2*term_33
+    dxdt[nq + 0] = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_2*theta + term_5*theta_dot + term_6 + term_7 + term_8 + y_a*(-k1 - k2 - k_s1 - k_s2) + y_a_dot*(-c1 - c2 - c_s1 - c_s2))/m_a
+    dxdt[nq + 1] = (term_0*y_t1 + term_1*y_s1 - term_10*y_t2 - term_11*y_s2_dot - term_12*y_s2 + term_2*y_a + term_3*y_t1_dot + term_4*y_s1_dot + term_5*y_a_dot - term_9*y_t2_dot + theta*(-k1*term_13 - k2*term_14 - k_s1*term_15 - k_s2*term_16) + theta_dot*(-c1*term_13 - c2*term_14 - c_s1*term_15 - c_s2*term_16))/J
+    dxdt[nq + 2] = (c_s1*y_a_dot + k_s1*y_a + term_1*theta + term_4*theta_dot - term_6 - term_7)/m_s1
+    dxdt[nq + 3] = (c_s2*y_a_dot + k_s2*y_a - term_11*theta_dot - term_12*theta - term_8)/m_s2
+    dxdt[nq + 4] = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_19 + k1*y_a + term_0*theta + term_17 + term_18*term_20 + term_18*velocity_1 + term_3*theta_dot + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
+    dxdt[nq + 5] = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_23 + k2*y_a - term_10*theta + term_21 + term_22*term_24 + term_22*velocity_2 - term_9*theta_dot + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
+    contact_load_1 = Lambda_1*c_t1*term_25*y_t1_dot + Lambda_1*k_t1*term_25*y_t1 - deflection_1*k_t1*term_27 - term_17*term_26 - term_18*term_19*term_25 - term_20*term_28 - term_26*term_31*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_29 - term_30) - term_28*velocity_1
+    contact_load_2 = Lambda_2*c_t2*term_25*y_t2_dot + Lambda_2*k_t2*term_25*y_t2 - deflection_2*k_t2*term_33 - term_21*term_32 - term_22*term_23*term_25 - term_24*term_34 - term_31*term_32*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_29 + term_30) - term_34*velocity_2
+    # modal accelerations, one mode at a time (15 operations per mode)
+    for j in range(n_modes):
+        mode = j + 1.0
+        q_i = x[N_VEHICLE + j]
+        q_i_dot = x[nq + N_VEHICLE + j]
+        phi_1 = phi[0, j]
+        dphi_1 = dphi[0, j]
+        phi_2 = phi[1, j]
+        dphi_2 = dphi[1, j]
+        dxdt[nq + N_VEHICLE + j] = -numpy.pi**4*EI*mode**4*q_i*term_25/L**4 - c*q_i_dot*term_25 + contact_load_1*phi_1 + contact_load_2*phi_2
+    if out.shape[0] == 0:
+        return
+    # outputs (64 operations)
+    out_term_0 = Lambda_1*c_t1
+    out_term_1 = d1*m_s1
+    out_term_2 = d2*m_s2
+    out_term_3 = g/(b1 + b2)
+    out_term_4 = Lambda_2*c_t2
+    out[0] = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + slope_1*out_term_0*u_dot + out_term_0*velocity_1 + out_term_3*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_1 - out_term_2)
+    out[1] = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + slope_2*out_term_4*u_dot + out_term_3*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_1 + out_term_2) + out_term_4*velocity_2
+    shape_at(0.5 * L, L, phi[0], dphi[0])
+    midspan = 0.0
+    for j in range(n_modes):
+        midspan += phi[0, j] * x[N_VEHICLE + j]
+    out[2] = midspan
+
+
+@numba.njit(cache=True)
+def rhs(t, state, params, road, flags, dxdt):
+    """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
+
+    state = [y_a, theta, y_s1, y_s2, y_t1, y_t2, q_1..q_n, then their rates]; params in the
+    order of PARAMETER_NAMES; road the road table; flags = Lambda_k (0 or 1) per contact.
+    """
+    n_modes = (state.shape[0] - 2 * N_VEHICLE) // 2
+    phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
+    _evaluate(t, state, params, road, flags, dxdt, numpy.empty(0), phi, dphi)
+
+
+@numba.njit(cache=True)
+def outputs(t, state, params, road, flags, out):
+    """OUTPUT_NAMES at time t into out: contact forces in N (static + dynamic, positive
+    in compression) and the midspan deflection y(L/2, t) in m."""
+    n_modes = (state.shape[0] - 2 * N_VEHICLE) // 2
+    phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
+    _evaluate(t, state, params, road, flags, numpy.empty(state.shape[0]), out, phi, dphi)
+
+
+@numba.njit(cache=True)
+def rk4(time, state0, params, road, states, accelerations, outputs):
+    """Integrate over the step grid `time` (s) with classical RK4; fills the histories.
+
+    states[s] = X(time[s]); accelerations[s] = p'', q'' at time[s] (from the equations);
+    outputs[s] = OUTPUT_NAMES at time[s]. Lambda_k is taken at each step's midpoint, so
+    a grid aligned to the entry and exit instants never steps across a jump.
+    Returns -1, or the index of the first step whose state is not finite.
+    """
+    n = state0.shape[0]
+    n_modes = (n - 2 * N_VEHICLE) // 2
+    nq = n // 2
+    x = numpy.empty(n)
+    stage = numpy.empty(n)
+    for m in range(n):
+        x[m] = state0[m]
+        stage[m] = state0[m]
+    slope = numpy.zeros(n)
+    increment = numpy.zeros(n)
+    flags = numpy.empty(N_CONTACTS)
+    phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
+    no_outputs = numpy.empty(0)
+    n_steps = time.shape[0] - 1
+    for s in range(n_steps + 1):
+        t = time[s]
+        dt = time[s + 1] - t if s < n_steps else 0.0
+        if s < n_steps:
+            contact_flags(t + 0.5 * dt, params, flags)
+        for m in range(n):
+            states[s, m] = x[m]
+        # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
+        # a single call site keeps the compile time short
+        for j in range(4):
+            shift = 0.0 if j == 0 else (0.5 * dt if j < 3 else dt)
+            weight = 1.0 if j == 0 or j == 3 else 2.0
+            out = outputs[s] if j == 0 else no_outputs
+            _evaluate(t + shift, stage, params, road, flags, slope, out, phi, dphi)
+            if j == 0:
+                for m in range(nq):
+                    accelerations[s, m] = slope[nq + m]
+                if s == n_steps:
+                    break
+            next_shift = 0.5 * dt if j < 2 else dt
+            for m in range(n):
+                increment[m] = slope[m] * weight if j == 0 else increment[m] + weight * slope[m]
+                stage[m] = x[m] + next_shift * slope[m]
+        if s == n_steps:
+            break
+        total = 0.0
+        for m in range(n):
+            x[m] += dt / 6.0 * increment[m]
+            stage[m] = x[m]
+            total += x[m]
+        if not numpy.isfinite(total):
+            return s + 1
+    return -1

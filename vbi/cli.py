@@ -1,0 +1,121 @@
+"""The `vbi` command line: simulate one crossing, show or save a scenario.
+
+Bad input is one line on stderr naming the field, the value and what is allowed,
+exit code 2, and nothing written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+import time
+from pathlib import Path
+
+from . import params
+from .errors import InputError, SimulationError
+
+#: modules adding a sub-command: each has COMMAND, configure(subparsers), run(args) -> int
+EXTENSIONS: tuple[str, ...] = ()
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (exit code 2)."""
+
+    def error(self, message):
+        sys.stderr.write(f"vbi: error: {message} (see `{self.prog} --help`)\n")
+        sys.exit(2)
+
+
+def add_scenario_arguments(parser) -> None:
+    parser.add_argument("config", nargs="?", type=Path,
+                        help="scenario TOML file (default: the paper's scenario)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[],
+                        metavar="SECTION.KEY=VALUE",
+                        help="override one parameter, e.g. --set bridge.EI=4e9 (repeatable)")
+
+
+def build_parser() -> Parser:
+    parser = Parser(prog="vbi", description="Vehicle-bridge interaction: a 6-DOF half car "
+                    "crossing a simply supported beam over an ISO 8608 road.",
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
+    sim = sub.add_parser(
+        "simulate", help="run one crossing and print its summary",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Run one crossing (the paper's scenario by default) and print peak "
+                    "and RMS accelerations, peak midspan deflection and minimum tyre force.",
+        epilog="parameters (section.key = default [unit]: meaning):\n" + params.describe())
+    add_scenario_arguments(sim)
+    sim.add_argument("--out", type=Path, help="write the histories to a .npz or .csv file")
+    sim.add_argument("--plot", type=Path,
+                     help="write the acceleration histories (like the paper's Fig. 2) to a "
+                          ".png, .pdf or .svg file")
+    cfg = sub.add_parser("config", help="print (or save) a scenario as TOML",
+                         description="Print the resolved scenario as TOML, with units.")
+    add_scenario_arguments(cfg)
+    cfg.add_argument("--out", type=Path, help="write the TOML to this file instead")
+    for name in EXTENSIONS:
+        importlib.import_module(name).configure(sub)
+    return parser
+
+
+def run_simulate(args) -> int:
+    from .plot import plot_accelerations
+    from .result import check_output_path
+    from .simulate import Crossing
+    from .summary import format_table
+
+    scenario = params.load(args.config, args.overrides)
+    if args.out:
+        check_output_path(args.out, (".npz", ".csv"))
+    if args.plot:
+        check_output_path(args.plot, (".png", ".pdf", ".svg"))
+    start = time.perf_counter()
+    crossing = Crossing(scenario)
+    result = crossing.run()
+    elapsed = time.perf_counter() - start
+    b, v, r = scenario.bridge, scenario.vehicle, scenario.road
+    road = "smooth" if r.class_ == "smooth" and not r.harmonics_csv else (
+        r.harmonics_csv or f"class {r.class_}, seed {r.seed}, {r.N} harmonics")
+    print(f"half car at {v.speed_kmh:g} km/h over L = {b.L:g} m, EI = {b.EI:.4g} N m^2, "
+          f"{b.modes} modes; road {road}")
+    print(f"{len(crossing.time) - 1} RK4 steps of <= {scenario.run.dt:g} s to t = "
+          f"{crossing.t_end:.4g} s in {elapsed:.2f} s\n")
+    print(format_table(result))
+    if args.out:
+        result.save(args.out)
+        print(f"\nwrote {args.out}")
+    if args.plot:
+        plot_accelerations({f"EI = {b.EI:.3g} N m$^2$, road {r.class_}": result}, args.plot,
+                           title=f"half car at {v.speed_kmh:g} km/h, L = {b.L:g} m")
+        print(f"wrote {args.plot}")
+    return 0
+
+
+def run_config(args) -> int:
+    scenario = params.load(args.config, args.overrides)
+    text = params.dumps(scenario)
+    if args.out:
+        if not args.out.parent.is_dir():
+            raise InputError(f"--out: folder {args.out.parent} does not exist")
+        args.out.write_text(text)
+    else:
+        print(text, end="")
+    return 0
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    handlers = {"simulate": run_simulate, "config": run_config}
+    try:
+        handler = handlers.get(args.command) or args.run
+        return handler(args)
+    except (InputError, SimulationError) as e:
+        sys.stderr.write(f"vbi: error: {e}\n")
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

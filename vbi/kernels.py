@@ -1,0 +1,55 @@
+"""Access to the generated kernels (vbi.generated.*) and their parameter arrays."""
+
+from __future__ import annotations
+
+import importlib
+from types import ModuleType
+
+import numpy as np
+
+from .params import Scenario
+
+MODELS = ("half_car", "moving_force")
+
+
+def load(model: str = "half_car", surface_velocity: str = "total") -> ModuleType:
+    """The generated module of a model; `partial` selects the App. A.5 reading."""
+    if model not in MODELS:
+        raise ValueError(f"model: {model!r} is not one of {', '.join(MODELS)}")
+    suffix = "_partial" if surface_velocity == "partial" and model == "half_car" else ""
+    return importlib.import_module(f"vbi.generated.{model}{suffix}")
+
+
+def parameter_array(kernel: ModuleType, values: dict) -> np.ndarray:
+    """The kernel's params array from {name: value}, in PARAMETER_NAMES order."""
+    missing = [p for p in kernel.PARAMETER_NAMES if p not in values]
+    if missing:
+        raise ValueError(f"parameters missing for {kernel.MODEL}: {', '.join(missing)}")
+    return np.array([float(values[p]) for p in kernel.PARAMETER_NAMES])
+
+
+def scenario_values(scenario: Scenario, u0: float) -> dict:
+    """Parameter values of a scenario by kernel name (bridge, motion, vehicle)."""
+    b, v = scenario.bridge, scenario.vehicle
+    values = {"L": b.L, "EI": b.EI, "rho": b.rho, "c": b.c,
+              "u0": u0, "v": v.speed_kmh / 3.6, "a": v.acceleration}
+    values.update({k: getattr(v, k) for k in
+                   ("m_a J m_s1 m_s2 m_t1 m_t2 b1 b2 d1 d2 k1 k2 k_t1 k_t2 k_s1 k_s2 "
+                    "c1 c2 c_t1 c_t2 c_s1 c_s2 g").split()})
+    return values
+
+
+def system_matrix(kernel: ModuleType, t: float, params, road, flags, n_modes: int):
+    """(A, f) of dX/dt = A X + f at time t, column by column from the kernel (exact:
+    the right-hand side is affine in the state)."""
+    size = 2 * (kernel.N_VEHICLE + n_modes)
+    f = np.empty(size)
+    kernel.rhs(t, np.zeros(size), params, road, flags, f)
+    A = np.empty((size, size))
+    unit, column = np.zeros(size), np.empty(size)
+    for j in range(size):
+        unit[j] = 1.0
+        kernel.rhs(t, unit, params, road, flags, column)
+        A[:, j] = column - f
+        unit[j] = 0.0
+    return A, f

@@ -1,0 +1,150 @@
+"""One crossing: the scenario's parameters -> the generated kernel's RK4 loop -> a Result.
+
+The vehicle starts with its front axle at x = -approach (t = 0), in static
+equilibrium on the road profile under its axles (bridge at rest), and the run ends
+when the rear axle is `run_out` beyond the bridge. The step grid is aligned to the
+instants where an axle enters or leaves the bridge.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import motion
+from . import road as road_module
+from .errors import InputError, SimulationError
+from .kernels import load, parameter_array, scenario_values, system_matrix
+from .params import Scenario
+from .result import Result
+
+#: steps per period of the fastest road excitation v / lambda_min (RK4 accuracy)
+STEPS_PER_ROAD_WAVELENGTH = 10
+
+
+def rk4_amplification(z):
+    """|R(z)| of classical RK4, R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24."""
+    return np.abs(1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24)
+
+
+def stable_step(eigenvalues) -> float:
+    """Largest dt with |R(lambda dt)| <= 1 for every eigenvalue (bisection on each ray)."""
+    lam = np.asarray(eigenvalues)
+    lam = lam[np.abs(lam) > 0]
+    if lam.size == 0:
+        return math.inf
+    lo, hi = np.zeros(lam.size), 3.0 / np.abs(lam)  # the region lies within |z| < 2.8
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        stable = rk4_amplification(lam * mid) <= 1 + 1e-12
+        lo, hi = np.where(stable, mid, lo), np.where(stable, hi, mid)
+    return float(lo.min())
+
+
+class Crossing:
+    """A scenario made ready for its kernel: parameters, road table, time grid."""
+
+    def __init__(self, scenario: Scenario, model: str = "half_car"):
+        scenario.validate()
+        self.scenario = scenario
+        self.kernel = load(model, scenario.run.surface_velocity)
+        b, v = scenario.bridge, scenario.vehicle
+        values = scenario_values(scenario, 0.0)
+        offsets = [self.kernel.contact_position(0.0, parameter_array(self.kernel, values), k)
+                   for k in range(self.kernel.N_CONTACTS)]
+        values["u0"] = -scenario.run.approach - max(offsets)  # front contact at -approach
+        self.params = parameter_array(self.kernel, values)
+        self.offsets = offsets
+        self.n_modes = b.modes
+        speed, accel = v.speed_kmh / 3.6, v.acceleration
+        if speed <= 0:
+            raise InputError(f"vehicle.speed_kmh: {v.speed_kmh} km/h is not allowed; "
+                             "it must be > 0")
+        distance = b.L + scenario.run.run_out - (values["u0"] + min(offsets))
+        self.t_end = motion.time_to_travel(distance, speed, accel)
+        if not math.isfinite(self.t_end):
+            stop = -speed**2 / (2 * accel)
+            raise InputError(f"vehicle.acceleration: {accel} m/s^2 stops the vehicle after "
+                             f"{stop:.1f} m, before its rear axle leaves the bridge; "
+                             "allowed: a larger acceleration")
+        self.u0, self.speed, self.accel = values["u0"], speed, accel
+        self.v_max = speed + max(accel, 0.0) * self.t_end
+        nodes = [0.0] + motion.crossing_events(values["u0"], speed, accel, offsets, b.L,
+                                               self.t_end) + [self.t_end]
+        self.nodes = nodes
+        self.harmonics = road_module.from_config(scenario.road) if model == "half_car" \
+            else road_module.smooth()
+        self._check_road_resolution()
+        x_lo = values["u0"] + min(offsets) - 1.0
+        x_hi = b.L + scenario.run.run_out + max(offsets) - min(offsets) + 1.0
+        self.road = road_module.road_table(self.harmonics, x_lo, x_hi)
+        self.time = motion.step_grid(nodes, scenario.run.dt)
+        self._check_stability()
+
+    def _check_road_resolution(self):
+        dt = self.scenario.run.dt
+        wavelength = self.harmonics.shortest_wavelength
+        limit = wavelength / (STEPS_PER_ROAD_WAVELENGTH * self.v_max)
+        if dt > limit:
+            raise InputError(
+                f"run.dt: {dt} s is too coarse for the shortest road wavelength "
+                f"{wavelength:.3g} m at {self.v_max:.3g} m/s; allowed: dt <= {limit:.3g} s "
+                f"({STEPS_PER_ROAD_WAVELENGTH} steps per wavelength)")
+
+    def system_matrices(self):
+        """(t, A, f) at the middle of each segment of the time line (each set of flags)."""
+        flags = np.empty(self.kernel.N_CONTACTS)
+        out = []
+        for start, end in zip(self.nodes[:-1], self.nodes[1:], strict=True):
+            t = 0.5 * (start + end)
+            self.kernel.contact_flags(t, self.params, flags)
+            A, f = system_matrix(self.kernel, t, self.params, self.road, flags, self.n_modes)
+            out.append((t, A, f))
+        return out
+
+    def _check_stability(self):
+        dt = self.scenario.run.dt
+        eigenvalues = np.concatenate([np.linalg.eigvals(A) for _, A, _ in
+                                      self.system_matrices()])
+        limit = stable_step(eigenvalues)
+        if dt > limit:
+            fastest = np.abs(eigenvalues).max() / (2 * np.pi)
+            raise InputError(
+                f"run.dt: {dt} s is too large for RK4's stability at the system's highest "
+                f"natural frequency ({fastest:.4g} Hz with bridge.modes = {self.n_modes}); "
+                f"allowed: dt <= {limit:.3g} s")
+
+    def initial_state(self) -> np.ndarray:
+        """Static equilibrium on the road at t = 0: vehicle accelerations vanish with all
+        velocities zero and the bridge at rest."""
+        nv = self.kernel.N_VEHICLE
+        nq = nv + self.n_modes
+        state = np.zeros(2 * nq)
+        if nv == 0:
+            return state
+        flags = np.empty(self.kernel.N_CONTACTS)
+        self.kernel.contact_flags(0.0, self.params, flags)
+        A, f = system_matrix(self.kernel, 0.0, self.params, self.road, flags, self.n_modes)
+        state[:nv] = np.linalg.solve(A[nq:nq + nv, :nv], -f[nq:nq + nv])
+        return state
+
+    def run(self, state0=None) -> Result:
+        kernel, time = self.kernel, self.time
+        state0 = self.initial_state() if state0 is None else np.asarray(state0, float)
+        n = state0.size
+        states = np.zeros((time.size, n))
+        accelerations = np.zeros((time.size, n // 2))
+        outputs = np.zeros((time.size, len(kernel.OUTPUT_NAMES)))
+        failed = kernel.rk4(time, state0, self.params, self.road, states, accelerations,
+                            outputs)
+        if failed >= 0:
+            raise SimulationError(f"the state became non-finite at step {failed} "
+                                  f"(t = {time[failed]:.6g} s); nothing was written")
+        x_front = self.u0 + max(self.offsets) + self.speed * time + 0.5 * self.accel * time**2
+        return Result.from_kernel(kernel, self, time, x_front, states, accelerations, outputs)
+
+
+def simulate(scenario: Scenario | None = None, model: str = "half_car") -> Result:
+    """Run one crossing of the scenario (the paper's defaults if None)."""
+    return Crossing(scenario or Scenario(), model).run()
