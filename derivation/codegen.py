@@ -91,7 +91,7 @@ def input_hash(model, surface_velocity: str) -> str:
         h.update(f.name.encode())
         h.update(f.read_bytes())
     h.update(f"surface_velocity={surface_velocity}".encode())
-    h.update(f"sympy={sp.__version__} jinja2={jinja2.__version__}".encode())
+    h.update(f"sympy={sp.__version__}".encode())
     return h.hexdigest()
 
 

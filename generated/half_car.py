@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c94af8bc8ba0404a7a0adb8520481655438e85ad1dde39e098095721dc2d2bb5
+# vbi-generated: sha256=6f00049b51524be7b6f19209a02d716cf55ae3cdf2e7d639ef21df325d4b0074
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -62,7 +62,7 @@ import numpy
 
 MODEL = "half_car"
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "c94af8bc8ba0404a7a0adb8520481655438e85ad1dde39e098095721dc2d2bb5"
+INPUT_HASH = "6f00049b51524be7b6f19209a02d716cf55ae3cdf2e7d639ef21df325d4b0074"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

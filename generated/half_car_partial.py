@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e4ef21c83fea176f3e9eaca811ccb5912f3c5c97af93fae0c6dbb1c6f4c3c461
+# vbi-generated: sha256=dc311ce6fbee094392986f3359f87317c08fbea06dae987131fef61082407dcd
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -62,7 +62,7 @@ import numpy
 
 MODEL = "half_car"
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "e4ef21c83fea176f3e9eaca811ccb5912f3c5c97af93fae0c6dbb1c6f4c3c461"
+INPUT_HASH = "dc311ce6fbee094392986f3359f87317c08fbea06dae987131fef61082407dcd"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=356630384245173d7c8cbd0cc510b30c59f680bc60f3034ee75c71a8baae3261
+# vbi-generated: sha256=1466c8a123d015209eb3c65af3c1deb834c2a3c3eef7ceb2ddd2d7d455e63467
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -40,7 +40,7 @@ import numpy
 
 MODEL = "moving_force"
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "356630384245173d7c8cbd0cc510b30c59f680bc60f3034ee75c71a8baae3261"
+INPUT_HASH = "1466c8a123d015209eb3c65af3c1deb834c2a3c3eef7ceb2ddd2d7d455e63467"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
