@@ -50,6 +50,7 @@ def system_matrix(kernel: ModuleType, t: float, params, road, flags, n_modes: in
     for j in range(size):
         unit[j] = 1.0
         kernel.rhs(t, unit, params, road, flags, column)
-        A[:, j] = column - f
+        with np.errstate(invalid="ignore"):  # a non-finite road is reported by the run
+            A[:, j] = column - f
         unit[j] = 0.0
     return A, f

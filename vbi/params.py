@@ -166,18 +166,18 @@ def _convert(dotted, f, value):
     kind = f.type if isinstance(f.type, str) else f.type.__name__
     try:
         if kind == "int":
-            if isinstance(value, str):
-                value = float(value)
-            if isinstance(value, bool) or float(value) != int(value):
+            number = float(value) if isinstance(value, str) else value
+            if isinstance(number, bool) or float(number) != int(number):
                 raise ValueError
-            return int(value)
+            return int(number)
         if kind == "float":
             if isinstance(value, bool):
                 raise ValueError
             return float(value)
         return str(value)
     except (TypeError, ValueError, OverflowError):
-        raise InputError(f"{dotted}: {value!r} is not a valid {kind}") from None
+        expected = {"int": "an integer", "float": "a number"}.get(kind, "text")
+        raise InputError(f"{dotted}: {value!r} is not allowed; it must be {expected}") from None
 
 
 def _check(section, f, value) -> None:

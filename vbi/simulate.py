@@ -93,19 +93,22 @@ class Crossing:
                 f"({STEPS_PER_ROAD_WAVELENGTH} steps per wavelength)")
 
     def system_matrices(self):
-        """(t, A, f) at the middle of each segment of the time line (each set of flags)."""
+        """(t, A) at the middle of each segment of the time line (each set of flags).
+
+        A does not depend on the road (it enters f only), so a smooth road is used."""
         flags = np.empty(self.kernel.N_CONTACTS)
+        smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
         out = []
         for start, end in zip(self.nodes[:-1], self.nodes[1:], strict=True):
             t = 0.5 * (start + end)
             self.kernel.contact_flags(t, self.params, flags)
-            A, f = system_matrix(self.kernel, t, self.params, self.road, flags, self.n_modes)
-            out.append((t, A, f))
+            A, _ = system_matrix(self.kernel, t, self.params, smooth, flags, self.n_modes)
+            out.append((t, A))
         return out
 
     def _check_stability(self):
         dt = self.scenario.run.dt
-        eigenvalues = np.concatenate([np.linalg.eigvals(A) for _, A, _ in
+        eigenvalues = np.concatenate([np.linalg.eigvals(A) for _, A in
                                       self.system_matrices()])
         limit = stable_step(eigenvalues)
         if dt > limit:
