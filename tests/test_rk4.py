@@ -1,0 +1,166 @@
+"""The fused RK4 loop of the generated kernels: order, a second integrator, step size, grid.
+
+The step grid (vbi.motion.step_grid) is aligned to the instants where an axle enters or
+leaves the bridge, so every grid shares those event nodes and no step straddles a jump
+of the contact flags Lambda_k; the flags are taken at each step's midpoint.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from vbi.params import Scenario
+from vbi.simulate import Crossing
+
+VEHICLE_DOFS = ("y_s1", "y_s2", "y_a", "theta", "y_t1", "y_t2")
+
+
+def final_state(result, crossing):
+    return np.array([result[name][-1] for name in crossing.kernel.state_names(crossing.n_modes)])
+
+
+def history(result, crossing):
+    return np.array([result[name] for name in crossing.kernel.state_names(crossing.n_modes)]).T
+
+
+@pytest.mark.parametrize("surface_velocity", ["total", "partial"])
+def test_rk4_converges_with_order_4(surface_velocity):
+    """The paper's crossing (class A road, 72 km/h) at dt, dt/2, dt/4 against dt/16.
+
+    Error at the common final time, each state scaled by its peak |value| over the
+    reference crossing (the states have different units), max over the states; observed
+    order p = log2(e(dt) / e(dt/2)). The road enters through a C1 cubic Hermite table
+    (spacing 5.4 mm, i.e. 0.27 ms at 20 m/s); dt = 1 ms spans several of its nodes.
+    """
+    base = Scenario().replace(**{"run.surface_velocity": surface_velocity})
+    dt = base.run.dt
+
+    def run(step):
+        crossing = Crossing(base.replace(**{"run.dt": step}))
+        result = crossing.run()
+        return crossing, result
+
+    crossing, reference = run(dt / 16)
+    scale = np.abs(history(reference, crossing)).max(axis=0)
+    exact = final_state(reference, crossing)
+    errors = []
+    for m in range(3):
+        c, result = run(dt / 2**m)
+        assert result.time[-1] == reference.time[-1] == crossing.nodes[-1]
+        errors.append(np.max(np.abs(final_state(result, c) - exact) / scale))
+    orders = [math.log2(errors[m] / errors[m + 1]) for m in range(2)]
+    assert all(3.7 <= p <= 4.3 for p in orders), (errors, orders)
+
+
+def integrate_dop853(crossing):
+    """solve_ivp(DOP853) segment by segment between the event nodes, Lambda_k fixed on each
+    segment (contact_flags at its midpoint); states on the crossing's own time grid."""
+    kernel, params, road = crossing.kernel, crossing.params, crossing.road
+    x = crossing.initial_state()
+    flags = np.empty(kernel.N_CONTACTS)
+    times, states = [], []
+    for start, end in zip(crossing.nodes[:-1], crossing.nodes[1:], strict=True):
+        kernel.contact_flags(0.5 * (start + end), params, flags)
+        segment_flags = flags.copy()
+
+        def f(t, y, segment_flags=segment_flags):
+            dydt = np.empty_like(y)  # a fresh array each call: solve_ivp keeps references
+            kernel.rhs(t, y, params, road, segment_flags, dydt)
+            return dydt
+
+        grid = crossing.time[(crossing.time >= start) & (crossing.time <= end)]
+        sol = solve_ivp(f, (start, end), x, method="DOP853", rtol=1e-11, atol=1e-13,
+                        t_eval=grid)
+        assert sol.success
+        x = sol.y[:, -1]
+        accelerations = np.array([f(t, y)[y.size // 2:] for t, y in zip(sol.t, sol.y.T,
+                                                                         strict=True)])
+        times.append(sol.t)
+        states.append(np.hstack([sol.y.T, accelerations]))
+    return np.concatenate(times), np.vstack(states)
+
+
+def test_rk4_matches_scipy_dop853():
+    """Kernel RK4 at the default step vs DOP853 (rtol 1e-11) on the same right-hand side:
+    final state (each state scaled by its peak over the crossing) and peak seat
+    accelerations agree to 1e-7."""
+    crossing = Crossing(Scenario())
+    result = crossing.run()
+    time, dop = integrate_dop853(crossing)
+    n = 2 * (crossing.kernel.N_VEHICLE + crossing.n_modes)
+    rk4 = history(result, crossing)
+    scale = np.abs(rk4).max(axis=0)
+    assert time[-1] == result.time[-1]
+    assert np.max(np.abs(dop[-1, :n] - rk4[-1]) / scale) <= 1e-7
+    for k, seat in ((2, "y_s1"), (3, "y_s2")):
+        peak_rk4 = np.abs(result[f"{seat}_ddot"]).max()
+        peak_dop = np.abs(dop[:, n + k]).max()
+        assert abs(peak_rk4 - peak_dop) <= 1e-7 * peak_dop, seat
+
+
+def test_default_step_peak_accelerations_within_0_1_percent():
+    """The paper's scenario at the default dt: peak |acceleration| of each vehicle DOF
+    within 0.1 % of a run with dt / 10."""
+    scenario = Scenario()
+    dt = scenario.run.dt
+    coarse = Crossing(scenario).run()
+    fine = Crossing(scenario.replace(**{"run.dt": dt / 10})).run()
+    for dof in VEHICLE_DOFS:
+        peak_coarse = np.abs(coarse[f"{dof}_ddot"]).max()
+        peak_fine = np.abs(fine[f"{dof}_ddot"]).max()
+        assert peak_fine > 0
+        assert abs(peak_coarse - peak_fine) <= 1e-3 * peak_fine, dof
+
+
+def test_grid_is_aligned_to_entry_and_exit():
+    """Eq. (7): rear axle enters at t1 = (b1 + b2)/v, front leaves at t2 = L/v, rear
+    leaves at t3 = (L + b1 + b2)/v (front axle at x = 0 at t = 0)."""
+    scenario = Scenario()
+    b1, b2, L = scenario.vehicle.b1, scenario.vehicle.b2, scenario.bridge.L
+    v = scenario.vehicle.speed_kmh / 3.6
+    crossing = Crossing(scenario)
+    expected = [0.0, (b1 + b2) / v, L / v, (L + b1 + b2) / v]
+    assert len(crossing.nodes) == 4
+    for node, t in zip(crossing.nodes, expected, strict=True):
+        assert math.isclose(node, t, rel_tol=1e-12, abs_tol=1e-15)
+    assert set(crossing.nodes) <= set(crossing.time.tolist())  # each node exactly
+    assert np.all(np.diff(crossing.time) > 0)
+    assert np.diff(crossing.time).max() <= scenario.run.dt * (1 + 1e-12)
+    # flags at step midpoints: (1, 0) before t1, (1, 1) to t2, (0, 1) to t3
+    flags = np.empty(2)
+    for start, end, want in zip(crossing.nodes[:-1], crossing.nodes[1:],
+                                [(1, 0), (1, 1), (0, 1)], strict=True):
+        crossing.kernel.contact_flags(0.5 * (start + end), crossing.params, flags)
+        assert tuple(flags) == want
+
+
+@pytest.mark.parametrize("acceleration", [2.0, -1.5])
+def test_event_times_with_constant_acceleration(acceleration):
+    """u0 + v t + a t^2 / 2 + offset_k = 0 or L at each node (roots of the quadratic by
+    numpy), and the kernel's contact_position puts the axle on the edge there."""
+    scenario = Scenario().replace(**{"vehicle.acceleration": acceleration})
+    crossing = Crossing(scenario)
+    v, a, u0, L = crossing.speed, acceleration, crossing.u0, scenario.bridge.L
+    expected = []
+    for offset in crossing.offsets:
+        for edge in (0.0, L):
+            roots = np.roots([a / 2, v, u0 + offset - edge])
+            real = roots[np.isreal(roots)].real
+            t = real[real >= 0].min()
+            if 1e-9 < t <= crossing.t_end * (1 + 1e-12):
+                expected.append((t, offset, edge))
+    expected.sort()
+    assert len(expected) == 3  # rear enters, front leaves, rear leaves (= the end)
+    nodes = crossing.nodes[1:]
+    assert len(nodes) == 3
+    for node, (t, offset, edge) in zip(nodes, expected, strict=True):
+        assert math.isclose(node, t, rel_tol=1e-12)
+        k = crossing.offsets.index(offset)
+        xi = crossing.kernel.contact_position(node, crossing.params, k)
+        assert abs(xi - edge) <= 1e-12 * L
+        assert xi == pytest.approx(u0 + v * node + a * node**2 / 2 + offset, abs=1e-12 * L)
+    assert set(crossing.nodes) <= set(crossing.time.tolist())
