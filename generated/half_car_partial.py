@@ -1,4 +1,4 @@
-# vbi-generated: sha256=dc311ce6fbee094392986f3359f87317c08fbea06dae987131fef61082407dcd
+# vbi-generated: sha256=6361f5b734c0f94857098af06685785f5d67242153ee2013318a869c12757032
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -54,15 +54,21 @@ Surface velocity: partial derivative only, App. A.5.
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop), contact_flags, road_at, mode_shapes.
+Functions: rhs, outputs, rk4 (fused fixed-step loop), contact_flags, road_at, mode_shapes;
+rk4_batch (many crossings per call, metrics only) over crossing_metrics.
 """
 
 import numba
 import numpy
 
+# Every kernel: the numpy error model (no ZeroDivisionError checks) and fast-math flags
+# that allow reassociation and contraction but keep NaN and inf semantics, so a state
+# that becomes non-finite is still detected.
+FASTMATH = {"nsz", "arcp", "contract", "reassoc"}
+
 MODEL = "half_car"
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "dc311ce6fbee094392986f3359f87317c08fbea06dae987131fef61082407dcd"
+INPUT_HASH = "6361f5b734c0f94857098af06685785f5d67242153ee2013318a869c12757032"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -80,7 +86,7 @@ def state_names(n_modes):
 
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def contact_position(t, params, k):
     """xi_k(t) = u0 + v t + a t^2 / 2 + offset_k, m."""
     L = params[0]
@@ -122,7 +128,7 @@ def contact_position(t, params, k):
     return numpy.nan
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def contact_flags(t, params, flags):
     """Lambda_k(t) = 1 while contact k is on the bridge (0 < xi_k < L), else 0 (eq. 7)."""
     L = params[0]
@@ -131,7 +137,7 @@ def contact_flags(t, params, flags):
         flags[k] = 1.0 if 0.0 < xi < L else 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def road_at(road, x):
     """(r(x), r'(x)) by cubic Hermite interpolation of the road table; m and m/m."""
     x0 = road[0]
@@ -157,19 +163,16 @@ def road_at(road, x):
     return height, slope
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, L, phi, dphi):
     """phi_j(x) = sqrt(2/L) sin(j pi x / L) and phi_j'(x), j = 1..len(phi).
 
     Sine modes of derivation/beam.py, by the angle-addition recurrence (two trig calls
-    for all modes); zero off the bridge.
+    for all modes). Not zeroed off the span: every contact term carries Lambda_k, and
+    the slope at a support (x = 0 or L, the last stage of the step before an exit) is
+    part of the convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    if not 0.0 < x < L:
-        for j in range(n):
-            phi[j] = 0.0
-            dphi[j] = 0.0
-        return
     amplitude = numpy.sqrt(2.0 / L)
     angle = numpy.pi * x / L
     s1 = numpy.sin(angle)
@@ -182,9 +185,19 @@ def shape_at(x, L, phi, dphi):
         s, c = s * c1 + c * s1, c * c1 - s * s1
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def contact_shapes(t, params, phi, dphi):
+    """phi_j(xi_k(t)) into phi[k, j] and phi_j'(xi_k(t)) into dphi[k, j]."""
+    L = params[0]
+    for k in range(N_CONTACTS):
+        shape_at(contact_position(t, params, k), L, phi[k], dphi[k])
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
 def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
-    """dX/dt into dxdt and, if out has room, OUTPUT_NAMES into out (one code path)."""
+    """dX/dt into dxdt and, if out has room, OUTPUT_NAMES into out (one code path).
+
+    phi, dphi: the mode shapes at the contacts at time t, from contact_shapes."""
     n_modes = phi.shape[1]
     L = params[0]
     EI = params[1]
@@ -221,8 +234,6 @@ def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
     u_dot = v + a * t
     u_ddot = a
     nq = N_VEHICLE + n_modes
-    for k in range(N_CONTACTS):
-        shape_at(contact_position(t, params, k), L, phi[k], dphi[k])
     y_a = x[0]
     y_a_dot = x[nq + 0]
     theta = x[1]
@@ -315,14 +326,15 @@ def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
     out_term_2 = g/(b1 + b2)
     out[0] = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_2*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_0 - out_term_1)
     out[1] = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_0 + out_term_1)
-    shape_at(0.5 * L, L, phi[0], dphi[0])
+    # y(L/2, t): phi_j(L/2) = sqrt(2/L) sin(j pi / 2) = sqrt(2/L) (1, 0, -1, 0, 1, ...)
+    amplitude = numpy.sqrt(2.0 / L)
     midspan = 0.0
-    for j in range(n_modes):
-        midspan += phi[0, j] * x[N_VEHICLE + j]
+    for j in range(0, n_modes, 2):
+        midspan += (amplitude if j % 4 == 0 else -amplitude) * x[N_VEHICLE + j]
     out[2] = midspan
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, road, flags, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -332,20 +344,22 @@ def rhs(t, state, params, road, flags, dxdt):
     n_modes = (state.shape[0] - 2 * N_VEHICLE) // 2
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
+    contact_shapes(t, params, phi, dphi)
     _evaluate(t, state, params, road, flags, dxdt, numpy.empty(0), phi, dphi)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def outputs(t, state, params, road, flags, out):
     """OUTPUT_NAMES at time t into out: contact forces in N (static + dynamic, positive
     in compression) and the midspan deflection y(L/2, t) in m."""
     n_modes = (state.shape[0] - 2 * N_VEHICLE) // 2
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
+    contact_shapes(t, params, phi, dphi)
     _evaluate(t, state, params, road, flags, numpy.empty(state.shape[0]), out, phi, dphi)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rk4(time, state0, params, road, states, accelerations, outputs):
     """Integrate over the step grid `time` (s) with classical RK4; fills the histories.
 
@@ -365,8 +379,15 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
     slope = numpy.zeros(n)
     increment = numpy.zeros(n)
     flags = numpy.empty(N_CONTACTS)
-    phi = numpy.empty((N_CONTACTS, n_modes))
-    dphi = numpy.empty((N_CONTACTS, n_modes))
+    # mode shapes at the contacts at t, t + dt/2 and t + dt: stages 2 and 3 share the
+    # middle ones, and the end of a step is the start of the next
+    phi_start = numpy.empty((N_CONTACTS, n_modes))
+    dphi_start = numpy.empty((N_CONTACTS, n_modes))
+    phi_mid = numpy.empty((N_CONTACTS, n_modes))
+    dphi_mid = numpy.empty((N_CONTACTS, n_modes))
+    phi_end = numpy.empty((N_CONTACTS, n_modes))
+    dphi_end = numpy.empty((N_CONTACTS, n_modes))
+    contact_shapes(time[0], params, phi_start, dphi_start)
     no_outputs = numpy.empty(0)
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
@@ -374,6 +395,8 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
         dt = time[s + 1] - t if s < n_steps else 0.0
         if s < n_steps:
             contact_flags(t + 0.5 * dt, params, flags)
+            contact_shapes(t + 0.5 * dt, params, phi_mid, dphi_mid)
+            contact_shapes(t + dt, params, phi_end, dphi_end)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -382,6 +405,8 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
             shift = 0.0 if j == 0 else (0.5 * dt if j < 3 else dt)
             weight = 1.0 if j == 0 or j == 3 else 2.0
             out = outputs[s] if j == 0 else no_outputs
+            phi = phi_start if j == 0 else (phi_mid if j < 3 else phi_end)
+            dphi = dphi_start if j == 0 else (dphi_mid if j < 3 else dphi_end)
             _evaluate(t + shift, stage, params, road, flags, slope, out, phi, dphi)
             if j == 0:
                 for m in range(nq):
@@ -401,4 +426,164 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
             total += x[m]
         if not numpy.isfinite(total):
             return s + 1
+        phi_start, phi_end = phi_end, phi_start
+        dphi_start, dphi_end = dphi_end, dphi_start
     return -1
+
+
+# --- many crossings per call (vbi sweep): metrics only, no histories ----------------
+
+#: RK4 steps per call of rk4 inside crossing_metrics (rows of its history buffers)
+WINDOW_STEPS = 256
+
+
+def batch_metric_names(weighted):
+    """Names of the entries crossing_metrics writes, for the weighted vehicle DOFs
+    `weighted` (indices into VEHICLE_DOFS), in order:
+
+    per vehicle DOF p: p_ddot_peak = max |p''|, p_ddot_rms = sqrt(mean p''^2);
+    per weighted DOF: p_ddot_a_w = sqrt(mean a_w^2), p_ddot_vdv = (sum a_w^4 / fs)^(1/4)
+    (ISO 2631-1 eq. 1 and 5, a_w the frequency-weighted p'');
+    per contact: the minimum of its force (N, positive in compression);
+    midspan_deflection_peak = max |y(L/2, t)| and midspan_deflection_static_peak =
+    max |y_static(L/2, t)|, the deflection under the contacts' static forces at the
+    same positions.
+    """
+    names = [f"{d}_ddot_peak" for d in VEHICLE_DOFS] + [f"{d}_ddot_rms" for d in VEHICLE_DOFS]
+    for j in weighted:
+        names += [f"{VEHICLE_DOFS[j]}_ddot_a_w", f"{VEHICLE_DOFS[j]}_ddot_vdv"]
+    names += [f"{OUTPUT_NAMES[k]}_min" for k in range(N_CONTACTS)]
+    return tuple(names + ["midspan_deflection_peak", "midspan_deflection_static_peak"])
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def crossing_metrics(time, state0, params, road, sos, fs_hz, weighted, metrics):
+    """One crossing's metrics (order of batch_metric_names) without keeping its histories.
+
+    Integrates with rk4 itself, WINDOW_STEPS steps per call, each call starting from the
+    state the previous one ended on: the states, accelerations and outputs are rk4's over
+    the whole grid `time`, bit for bit. A window's last row is evaluated with the flags of
+    the step before it, so it is dropped and taken as the first row of the next window
+    (the grid's last row is kept as rk4 gives it).
+    Weighting: the acceleration of DOF weighted[w] passes through the second-order
+    sections sos[w] (rows b0 b1 b2 a0 a1 a2, a0 = 1), transposed direct form II started
+    at rest (as scipy.signal.sosfilt); fs_hz is the sampling rate in Hz for the VDV.
+    Static deflection: y_static(L/2) = -sum_j phi_j(L/2) sum_k F_k phi_j(xi_k) /
+    (EI (j pi / L)^4), F_k the contact forces of the vehicle at rest on a smooth road.
+    Memory: O(WINDOW_STEPS state size), whatever the number of steps.
+    Returns -1, or the index of the first step whose state is not finite (metrics nan).
+    """
+    n = state0.shape[0]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    n_steps = time.shape[0] - 1
+    n_weighted = weighted.shape[0]
+    n_sections = sos.shape[1]
+    window = min(WINDOW_STEPS, n_steps)
+    states = numpy.empty((window + 1, n))
+    accelerations = numpy.empty((window + 1, nq))
+    forces = numpy.empty((window + 1, 3))
+    L = params[0]
+    EI = params[1]
+    # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
+    smooth = numpy.zeros(6)
+    smooth[1] = 1.0
+    static = numpy.empty(3)
+    outputs(0.0, numpy.zeros(n), params, smooth, numpy.zeros(N_CONTACTS), static)
+    stiffness = numpy.empty(n_modes)
+    for j in range(n_modes):
+        stiffness[j] = EI * ((j + 1) * numpy.pi / L) ** 4
+    midspan = numpy.empty((1, n_modes))
+    midspan_slope = numpy.empty((1, n_modes))
+    shape_at(0.5 * L, L, midspan[0], midspan_slope[0])
+    phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
+    # running metrics
+    peak = numpy.zeros(N_VEHICLE)
+    square = numpy.zeros(N_VEHICLE)
+    filter_state = numpy.zeros((n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros(n_weighted)
+    weighted_fourth = numpy.zeros(n_weighted)
+    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    deflection_peak = 0.0
+    static_peak = 0.0
+    x = state0.copy()
+    start = 0
+    while True:
+        m = min(window, n_steps - start)
+        last = start + m == n_steps
+        failed = rk4(time[start:start + m + 1], x, params, road, states[:m + 1],
+                     accelerations[:m + 1], forces[:m + 1])
+        if failed >= 0:
+            metrics[:] = numpy.nan
+            return start + failed
+        for r in range(m + 1 if last else m):
+            for j in range(N_VEHICLE):
+                a_j = accelerations[r, j]
+                peak[j] = max(peak[j], abs(a_j))
+                square[j] += a_j * a_j
+            for w in range(n_weighted):
+                x_cur = accelerations[r, weighted[w]]
+                for s in range(n_sections):
+                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
+                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                             + filter_state[w, s, 1])
+                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                    x_cur = x_new
+                weighted_square[w] += x_cur * x_cur
+                weighted_fourth[w] += x_cur ** 4
+            for k in range(N_CONTACTS):
+                lowest[k] = min(lowest[k], forces[r, k])
+            deflection_peak = max(deflection_peak, abs(forces[r, 2]))
+            t = time[start + r]
+            for k in range(N_CONTACTS):
+                shape_at(contact_position(t, params, k), L, phi[k], dphi[k])
+            y_static = 0.0
+            for j in range(n_modes):
+                load = 0.0
+                for k in range(N_CONTACTS):
+                    load += static[k] * phi[k, j]
+                y_static -= midspan[0, j] * load / stiffness[j]
+            static_peak = max(static_peak, abs(y_static))
+        if last:
+            break
+        for i in range(n):
+            x[i] = states[m, i]
+        start += m
+    samples = n_steps + 1
+    i = 0
+    for j in range(N_VEHICLE):
+        metrics[i] = peak[j]
+        i += 1
+    for j in range(N_VEHICLE):
+        metrics[i] = numpy.sqrt(square[j] / samples)
+        i += 1
+    for w in range(n_weighted):
+        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
+        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
+        i += 2
+    for k in range(N_CONTACTS):
+        metrics[i] = lowest[k]
+        i += 1
+    metrics[i] = deflection_peak
+    metrics[i + 1] = static_peak
+    return -1
+
+
+@numba.njit(cache=True, parallel=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
+def rk4_batch(times, time_start, states0, state_start, params, roads, road_start, sos, fs_hz,
+              weighted, metrics, failed):
+    """crossing_metrics of many cases in one call, in parallel over cores (numba prange).
+
+    Case i: time grid times[time_start[i]:time_start[i + 1]] (s), initial state
+    states0[state_start[i]:state_start[i + 1]], parameters params[i] (PARAMETER_NAMES
+    order), road table roads[road_start[i]:road_start[i + 1]], weighting sections sos[i]
+    (per weighted DOF) at fs_hz[i]; its metrics into metrics[i], -1 or its failing step into failed[i].
+    Cases share nothing, so a case's metrics depend neither on the others nor on the
+    number of threads. Runs without the GIL: the caller's other threads go on meanwhile.
+    """
+    for i in numba.prange(params.shape[0]):
+        failed[i] = crossing_metrics(times[time_start[i]:time_start[i + 1]],
+                                     states0[state_start[i]:state_start[i + 1]], params[i],
+                                     roads[road_start[i]:road_start[i + 1]], sos[i], fs_hz[i],
+                                     weighted, metrics[i])

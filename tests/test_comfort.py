@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from vbi import comfort
 from vbi.comfort import (
     COMFORT_BANDS,
     WEIGHTINGS,
@@ -265,3 +266,23 @@ def test_nan_empty_and_short_signals_are_rejected_naming_the_field():
         running_rms(np.ones(10), FS_HZ, window_s=float("nan"))
     with pytest.raises(ValueError, match=r"^a_w: -0\.1 m/s\^2"):
         comfort_label(-0.1)
+
+
+@pytest.mark.parametrize("name", ["Wk", "Wd", "We"])
+def test_own_bilinear_and_biquad_cascade_equal_scipy_signal(name):
+    """The runtime keeps scipy.signal out (its import costs ~0.5 s per command): its
+    bilinear design and section cascade must equal scipy.signal.bilinear and sosfilt."""
+    from scipy import signal
+
+    fs = 1000.0
+    ref = []
+    for b, a in comfort._stages(comfort.WEIGHTINGS[name],
+                                lambda f: 2.0 * fs * np.tan(np.pi * f / fs)):
+        bz, az = signal.bilinear(b, a, fs=fs)
+        bz, az = np.pad(bz, (0, 3 - bz.size)), np.pad(az, (0, 3 - az.size))
+        ref.append(np.concatenate([bz, az]) / az[0])
+    sos = comfort.digital_weighting(name, fs)
+    np.testing.assert_allclose(sos, np.array(ref), rtol=1e-13, atol=1e-15)
+    x = np.random.default_rng(3).normal(size=4000)
+    np.testing.assert_allclose(comfort.weight(x, fs, name), signal.sosfilt(sos, x),
+                               rtol=1e-12, atol=1e-14)

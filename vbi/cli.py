@@ -16,7 +16,7 @@ from . import params
 from .errors import InputError, SimulationError
 
 #: modules adding a sub-command: each has COMMAND, configure(subparsers), run(args) -> int
-EXTENSIONS: tuple[str, ...] = ()
+EXTENSIONS: tuple[str, ...] = ("vbi.reproduce", "vbi.roughness_cli", "vbi.sweep")
 
 
 class Parser(argparse.ArgumentParser):
@@ -64,7 +64,7 @@ def run_simulate(args) -> int:
     from .plot import plot_accelerations
     from .result import check_output_path
     from .simulate import Crossing
-    from .summary import format_table
+    from .summary import comfort_rows, format_table
 
     scenario = params.load(args.config, args.overrides)
     if args.out:
@@ -75,6 +75,7 @@ def run_simulate(args) -> int:
     crossing = Crossing(scenario)
     result = crossing.run()
     elapsed = time.perf_counter() - start
+    comfort = comfort_rows(result)  # refuses a too coarse run.dt before anything is printed
     b, v, r = scenario.bridge, scenario.vehicle, scenario.road
     road = "smooth" if r.class_ == "smooth" and not r.harmonics_csv else (
         r.harmonics_csv or f"class {r.class_}, seed {r.seed}, {r.N} harmonics")
@@ -82,7 +83,7 @@ def run_simulate(args) -> int:
           f"{b.modes} modes; road {road}")
     print(f"{len(crossing.time) - 1} RK4 steps of <= {scenario.run.dt:g} s to t = "
           f"{crossing.t_end:.4g} s in {elapsed:.2f} s\n")
-    print(format_table(result))
+    print(format_table(result, comfort))
     if args.out:
         result.save(args.out)
         print(f"\nwrote {args.out}")

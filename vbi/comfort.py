@@ -11,8 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
-from scipy import signal
 
 __all__ = [
     "COMFORT_BANDS",
@@ -141,11 +141,36 @@ def digital_weighting(name: str, fs_hz: float) -> np.ndarray:
     fs = _check_sampling_rate(fs_hz)
     sections = []
     for b, a in _stages(w, lambda f: 2.0 * fs * math.tan(math.pi * f / fs)):
-        bz, az = signal.bilinear(b, a, fs=fs)
-        bz = np.pad(bz, (0, 3 - bz.size))
-        az = np.pad(az, (0, 3 - az.size))
+        bz, az = _bilinear_biquad(b, 2.0 * fs), _bilinear_biquad(a, 2.0 * fs)
         sections.append(np.concatenate([bz, az]) / az[0])
     return np.array(sections)
+
+
+def _bilinear_biquad(poly, K: float) -> np.ndarray:
+    """z-domain coefficients (of 1, z^-1, z^-2) of an analog polynomial of degree <= 2
+    (highest power first) under s = K (z - 1)/(z + 1), multiplied through by (z + 1)^2."""
+    p2, p1, p0 = np.pad(np.asarray(poly, float), (3 - len(poly), 0))
+    return np.array([p2 * K * K + p1 * K + p0, 2.0 * (p0 - p2 * K * K),
+                     p2 * K * K - p1 * K + p0])
+
+
+@numba.njit(cache=True)
+def _sosfilt(sos, x):
+    """Cascade of second-order sections, transposed direct form II from rest
+    (what scipy.signal.sosfilt computes; here to keep scipy.signal out of the runtime)."""
+    y = x.copy()
+    for k in range(sos.shape[0]):
+        b0, b1, b2 = sos[k, 0], sos[k, 1], sos[k, 2]
+        a1, a2 = sos[k, 4], sos[k, 5]
+        z1 = 0.0
+        z2 = 0.0
+        for n in range(y.shape[0]):
+            xn = y[n]
+            yn = b0 * xn + z1
+            z1 = b1 * xn - a1 * yn + z2
+            z2 = b2 * xn - a2 * yn
+            y[n] = yn
+    return y
 
 
 def _check_signal(acceleration, field: str = "acceleration") -> np.ndarray:
@@ -167,7 +192,7 @@ def weight(acceleration, fs_hz: float, name: str = "Wk") -> np.ndarray:
     acceleration: 1-D samples in m/s^2 (rad/s^2 for We) at fs_hz >= 250 Hz.
     """
     sos = digital_weighting(name, fs_hz)
-    return signal.sosfilt(sos, _check_signal(acceleration))
+    return _sosfilt(sos, _check_signal(acceleration))
 
 
 def running_rms(weighted, fs_hz: float, window_s: float = 1.0) -> np.ndarray:

@@ -75,22 +75,31 @@ AMPLITUDE_CONVENTIONS = ("paper", "variance")
 
 @dataclass
 class Road:
-    """ISO 8608 roughness by the paper's algorithm (eq. 12, Table 2)."""
+    """Road roughness (vbi.road): ISO 8608 harmonics by the paper's algorithm (eq. 12,
+    Table 2), given harmonics, or a measured profile; optionally seen through a tyre's
+    contact patch. The band n_min < n_max is checked when the road is built."""
 
-    class_: str = _f("A", "-", "ISO 8608 class A-H (geometric-mean G_d(n0)) or smooth",
-                     "choice", ROAD_CLASSES)
-    G_d: float = _f(0.0, "1e-6 m^3", "explicit G_d(n0); overrides the class when > 0",
-                    "nonnegative")
+    class_: str = _f("A", "-", "ISO 8608 class A-H (G_d(n0) = the class's geometric mean, "
+                     "16e-6 * 4^k m^3) or smooth", "choice", ROAD_CLASSES)
+    G_d: float = _f(0.0, "1e-6 m^3", "explicit G_d(n0) at n0 = 0.1 cycles/m; overrides the "
+                    "class when > 0", "nonnegative")
     seed: int = _f(1, "-", "seed of the random phases", "integer")
     n_min: float = _f(0.011, "cycles/m", "lowest spatial frequency (ISO 8608 band)")
     n_max: float = _f(2.83, "cycles/m", "highest spatial frequency (ISO 8608 band)")
-    N: int = _f(1000, "-", "number of harmonics", "count")
+    N: int = _f(1000, "-", "number of harmonics (dn = 2.8e-3 cycles/m: the envelope repeats "
+                "every 355 m, more than a crossing)", "count")
     waviness: float = _f(2.0, "-", "PSD exponent w: G_d(n) = G_d(n0) (n/n0)^-w")
-    amplitude: str = _f("paper", "-", "amplitude sqrt(4 G_d dn) (paper) or sqrt(2 G_d dn) "
-                        "(variance = integral of the one-sided PSD)", "choice",
-                        AMPLITUDE_CONVENTIONS)
+    amplitude: str = _f("paper", "-", "amplitude sqrt(4 G_d dn) (paper, eq. 12: PSD = 2 G_d) "
+                        "or sqrt(2 G_d dn) (variance: PSD = G_d, variance = its integral)",
+                        "choice", AMPLITUDE_CONVENTIONS)
     harmonics_csv: str = _f("", "-", "CSV of harmonics (n [cycles/m], amplitude [m], "
                             "phase [rad]); replaces the generated road", "text")
+    profile_csv: str = _f("", "-", "CSV of a measured profile (x [m] strictly increasing, "
+                          "elevation [m]), read as a cubic spline; replaces the generated "
+                          "road and must cover the axles' path", "text")
+    contact_length: float = _f(0.0, "m", "tyre contact-patch length l: the road is averaged "
+                               "over l (transfer sin(pi n l)/(pi n l)); 0 = off, about 0.24 "
+                               "for a car tyre", "nonnegative")
 
 
 SURFACE_VELOCITIES = ("total", "partial")

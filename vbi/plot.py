@@ -1,4 +1,5 @@
-"""Figures of a crossing, laid out like the paper's Figure 2 (panels a-c)."""
+"""Figures of a crossing, laid out like the paper's Figure 2 (panels a-c), and the comfort map
+(a_w against EI over the ISO 2631-1 Annex C bands)."""
 
 from __future__ import annotations
 
@@ -30,34 +31,114 @@ def save_figure(fig, path: Path) -> None:
         tmp_path = Path(tmp.name)
     try:
         fig.savefig(tmp_path, dpi=120)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp_path, 0o666 & ~umask)  # a temporary file is private (0600)
         os.replace(tmp_path, path)
     finally:
         tmp_path.unlink(missing_ok=True)
 
 
-def plot_accelerations(runs: dict[str, Result], path, title: str = "") -> Path:
+def plot_accelerations(runs: dict[str, Result], path, title: str = "",
+                       marks: dict[str, float] | None = None,
+                       styles: dict[str, dict] | None = None) -> Path:
     """Acceleration histories against the front axle's position, one panel per body.
 
     runs: legend label -> Result (several runs share the axes, as in Figs 2-4).
+    marks: legend label -> front axle position (m) drawn as a dotted vertical line.
+    styles: legend label -> keyword arguments of matplotlib's plot (colour, line style).
     """
     path = Path(path)
     check_output_path(path, (".png", ".pdf", ".svg"))
     plt = pyplot()
-    fig, axes = plt.subplots(len(PANELS), 1, figsize=(8, 8.5), sharex=True)
+    fig, axes = plt.subplots(len(PANELS), 1, figsize=(9, 9.5), sharex=True)
+    styles = styles or {}
     for ax, (label, column) in zip(axes, PANELS, strict=True):
         for name, result in runs.items():
-            ax.plot(result["x_front"], result[column], lw=0.8, label=name)
+            style = dict(lw=0.8)
+            style.update(styles.get(name, {}))
+            ax.plot(result["x_front"], result[column], label=name, **style)
         length = next(iter(runs.values())).meta.get("bridge_length_m")
         if length:
             ax.axvspan(0, float(length), color="0.92", zorder=0,
                        label="front axle on the bridge")
+        for mark, x in (marks or {}).items():
+            ax.axvline(x, color="k", ls=":", lw=1.0, label=mark)
         ax.set_ylabel("acceleration [m/s$^2$]")
         ax.set_title(label, loc="left", fontsize=10)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8, loc="upper left", ncol=2)
+    handles, labels = axes[0].get_legend_handles_labels()
     axes[-1].set_xlabel("front axle position x [m]")
     if title:
-        fig.suptitle(title, fontsize=11)
+        fig.suptitle(title, fontsize=10)
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
+    rows = -(-len(labels) // 3)
+    fig.tight_layout(rect=(0, 0.03 + 0.025 * rows, 1, 1))
+    save_figure(fig, path)
+    plt.close(fig)
+    return path
+
+
+def plot_comfort_map(curves: dict[str, dict], path, title: str = "",
+                     reference_EI: float | None = None) -> Path:
+    """Weighted r.m.s. a_w against EI (log axes) over the ISO 2631-1 Annex C comfort bands.
+
+    curves: legend label -> dict(EI=[N m^2], mean=[m/s^2], std=[m/s^2] or None,
+    rigid=m/s^2 or None (drawn dashed, the rigid-road limit), color=...).
+    reference_EI: marked by a vertical line (the paper's EI), N m^2.
+    """
+    import numpy as np
+
+    from .comfort import COMFORT_BANDS
+
+    path = Path(path)
+    check_output_path(path, (".png", ".pdf", ".svg"))
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(10.5, 7))
+    every_EI = np.concatenate([np.asarray(c["EI"], float) for c in curves.values()])
+    x_lo, x_hi = every_EI.min() / 1.6, every_EI.max() * 1.6
+    values = np.concatenate([np.asarray(c["mean"], float) for c in curves.values()])
+    y_lo = max(values[values > 0].min() / 1.5, 0.02)
+    y_hi = max(values.max() * 2.0, 2.5)
+    # zones as comfort_label assigns them (a band from its lower bound on); the text gives
+    # the standard's own, overlapping ranges
+    lowers = [band[0] for band in COMFORT_BANDS] + [np.inf]
+    colours = plt.get_cmap("YlOrRd")(np.linspace(0.05, 0.8, len(COMFORT_BANDS)))
+    for k, ((lower, upper, band), colour) in enumerate(zip(COMFORT_BANDS, colours,
+                                                            strict=True)):
+        bottom, top = max(lower, y_lo), min(lowers[k + 1], y_hi)
+        if bottom >= top:
+            continue
+        ax.axhspan(bottom, top, color=colour, alpha=0.4, lw=0, zorder=0)
+        if lower > y_lo:
+            ax.axhline(lower, color="0.45", lw=0.6, zorder=1)
+        text = (f"{band}\nISO {lower:g}-{upper:g} m/s$^2$" if np.isfinite(upper)
+                else f"{band}\nISO > {lower:g} m/s$^2$")
+        ax.text(1.01, np.sqrt(bottom * top), text, transform=ax.get_yaxis_transform(),
+                ha="left", va="center", fontsize=8, color="0.2")
+    for label, c in curves.items():
+        colour = c.get("color")
+        EI, mean = np.asarray(c["EI"], float), np.asarray(c["mean"], float)
+        std = c.get("std")
+        line = ax.errorbar(EI, mean, yerr=None if std is None else np.asarray(std, float),
+                           marker="o", ms=3.5, lw=1.2, capsize=2.5, color=colour, label=label,
+                           zorder=3)
+        if c.get("rigid") is not None:
+            ax.axhline(c["rigid"], color=line[0].get_color(), ls="--", lw=1.0, zorder=2)
+    if reference_EI:
+        ax.axvline(reference_EI, color="k", ls=":", lw=1.0, label="the paper's EI")
+    ax.plot([], [], color="0.3", ls="--", lw=1.0, label="rigid-road limit (same colour)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(x_lo, x_hi)
+    ax.set_ylim(y_lo, y_hi)
+    ax.set_xlabel("bridge flexural rigidity EI [N m$^2$]")
+    ax.set_ylabel("passenger seat a$_w$ (ISO 2631-1 W$_k$) [m/s$^2$]")
+    ax.grid(alpha=0.3, which="both", lw=0.4)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=4,
+              frameon=False)
+    if title:
+        ax.set_title(title, fontsize=10)
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)

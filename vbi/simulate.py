@@ -76,9 +76,10 @@ class Crossing:
         self.harmonics = road_module.from_config(scenario.road) if model == "half_car" \
             else road_module.smooth()
         self._check_road_resolution()
-        x_lo = values["u0"] + min(offsets) - 1.0
-        x_hi = b.L + scenario.run.run_out + max(offsets) - min(offsets) + 1.0
-        self.road = road_module.road_table(self.harmonics, x_lo, x_hi)
+        x_lo = values["u0"] + min(offsets)  # rear contact at t = 0
+        x_hi = b.L + scenario.run.run_out + max(offsets) - min(offsets)  # front at t_end
+        patch = scenario.road.contact_length if model == "half_car" else 0.0
+        self.road = road_module.road_table(self.harmonics, x_lo, x_hi, patch, margin=1.0)
         self.time = motion.step_grid(nodes, scenario.run.dt)
         self._check_stability()
 
@@ -110,13 +111,14 @@ class Crossing:
         dt = self.scenario.run.dt
         eigenvalues = np.concatenate([np.linalg.eigvals(A) for _, A in
                                       self.system_matrices()])
+        if rk4_amplification(eigenvalues * dt).max() <= 1 + 1e-12:
+            return
         limit = stable_step(eigenvalues)
-        if dt > limit:
-            fastest = np.abs(eigenvalues).max() / (2 * np.pi)
-            raise InputError(
-                f"run.dt: {dt} s is too large for RK4's stability at the system's highest "
-                f"natural frequency ({fastest:.4g} Hz with bridge.modes = {self.n_modes}); "
-                f"allowed: dt <= {limit:.3g} s")
+        fastest = np.abs(eigenvalues).max() / (2 * np.pi)
+        raise InputError(
+            f"run.dt: {dt} s is too large for RK4's stability at the system's highest "
+            f"natural frequency ({fastest:.4g} Hz with bridge.modes = {self.n_modes}); "
+            f"allowed: dt <= {limit:.3g} s")
 
     def initial_state(self) -> np.ndarray:
         """Static equilibrium on the road at t = 0: vehicle accelerations vanish with all

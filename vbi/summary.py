@@ -1,9 +1,21 @@
-"""The summary table of a crossing: peaks and RMS of the accelerations, deflection, tyre force."""
+"""The summary table of a crossing: peaks and RMS of the accelerations, ISO 2631-1 comfort,
+deflection, tyre force.
+
+Comfort (ISO 2631-1, vbi.comfort) is evaluated over the whole record, from t = 0 (front
+axle at x = -approach) to the end of the run (rear axle `run_out` beyond the bridge):
+about 5.15 s for the paper's crossing. The vertical seat and body accelerations are
+weighted with Wk and labelled by Annex C; the body pitch (rad/s^2) is weighted with We
+and not labelled (Annex C's bands are for translational a_w in m/s^2).
+"""
 
 from __future__ import annotations
 
+import tomllib
+
 import numpy as np
 
+from . import comfort
+from .errors import InputError
 from .result import Result, unit_of
 
 #: (label, column) of the accelerations reported, in the paper's order of Figures 2-4
@@ -16,9 +28,60 @@ ACCELERATIONS = (
     ("rear axle", "y_t2_ddot"),
 )
 
+#: (label, column, ISO 2631-1 weighting) evaluated for comfort: Wk vertical (seated),
+#: We rotational (pitch; its input is an angular acceleration in rad/s^2)
+COMFORT_CHANNELS = (
+    ("driver seat", "y_s1_ddot", "Wk"),
+    ("passenger seat", "y_s2_ddot", "Wk"),
+    ("body bounce", "y_a_ddot", "Wk"),
+    ("body pitch", "theta_ddot", "We"),
+)
+
+#: weightings whose a_w Annex C labels (translational, m/s^2)
+LABELLED_WEIGHTINGS = ("Wk", "Wd")
+
 
 def rms(signal) -> float:
     return float(np.sqrt(np.mean(np.square(signal))))
+
+
+def sampling_rate(result: Result) -> float:
+    """Mean sampling rate (n - 1) / (t_end - t_0) of the record, Hz.
+
+    The RK4 grid has equal steps <= run.dt within each segment between axle entry and exit
+    instants, so the samples are treated as evenly spaced at this rate (at dt = 1 ms the
+    steps differ from 1 / rate by < 0.5 %, in the 0.15 s before the rear axle enters).
+    InputError if it is below comfort.MIN_SAMPLING_RATE_HZ (the weighting filters).
+    """
+    time = result.time
+    fs = (time.size - 1) / (time[-1] - time[0])
+    if fs < comfort.MIN_SAMPLING_RATE_HZ:
+        raise InputError(
+            f"run.dt: {_run_dt(result):.4g} s samples the accelerations at {fs:.4g} Hz; the "
+            f"ISO 2631-1 weighting filters need >= {comfort.MIN_SAMPLING_RATE_HZ:g} Hz; allowed: "
+            f"run.dt <= {1.0 / comfort.MIN_SAMPLING_RATE_HZ:g} s")
+    return fs
+
+
+def _run_dt(result: Result) -> float:
+    """run.dt of the scenario that made the result (its mean step if not recorded), s."""
+    try:
+        return float(tomllib.loads(result.meta["scenario_toml"])["run"]["dt"])
+    except (KeyError, TypeError, ValueError, tomllib.TOMLDecodeError):
+        return float((result.time[-1] - result.time[0]) / (result.time.size - 1))
+
+
+def comfort_of(result: Result) -> dict[str, comfort.ComfortMetrics]:
+    """ISO 2631-1 metrics of each COMFORT_CHANNELS history over the whole record, by label."""
+    fs = sampling_rate(result)
+    return {label: comfort.comfort_metrics(result[column], fs, weighting)
+            for label, column, weighting in COMFORT_CHANNELS}
+
+
+def _units(column: str) -> tuple[str, str]:
+    """(a_w unit, VDV unit) of an acceleration column: m/s^2, m/s^1.75 or rad/..."""
+    base = unit_of(column).split("/")[0]
+    return f"{base}/s^2", f"{base}/s^1.75"
 
 
 def summarize(result: Result) -> dict:
@@ -27,6 +90,15 @@ def summarize(result: Result) -> dict:
     for label, column in ACCELERATIONS:
         out[f"{label}: peak |a|"] = float(np.abs(result[column]).max())
         out[f"{label}: rms a"] = rms(result[column])
+    metrics = comfort_of(result)
+    for label, column, weighting in COMFORT_CHANNELS:
+        m, (aw_unit, vdv_unit) = metrics[label], _units(column)
+        out[f"{label}: a_w {weighting} [{aw_unit}]"] = m.a_w
+        out[f"{label}: VDV {weighting} [{vdv_unit}]"] = m.vdv
+        if weighting in LABELLED_WEIGHTINGS:
+            out[f"{label}: comfort (ISO 2631-1 Annex C)"] = m.label
+    out["comfort record duration [s]"] = float(result.time[-1] - result.time[0])
+    out["comfort sampling rate [Hz]"] = sampling_rate(result)
     deflection = result["midspan_deflection"]
     out["peak midspan deflection [m]"] = float(np.abs(deflection).max())
     forces = [n for n in result.names if n.startswith("tyre_force")]
@@ -35,13 +107,42 @@ def summarize(result: Result) -> dict:
     return out
 
 
+def comfort_rows(result: Result) -> list[str]:
+    """ISO 2631-1 block of the summary: a_w, VDV, Annex C label per channel, and the record."""
+    metrics = comfort_of(result)
+    time, x = result.time, result["x_front"]
+    lines = [
+        f"ISO 2631-1 comfort over the whole record: t = {time[0]:.4g} to {time[-1]:.4g} s "
+        f"({time[-1] - time[0]:.4g} s, front axle x = {x[0]:.4g} to {x[-1]:.4g} m), "
+        f"{sampling_rate(result):.4g} Hz",
+        f"{'location':<22} {'weighting':>9} {'a_w':>10} {'VDV':>10}  unit (a_w; VDV)     "
+        "Annex C comfort reaction",
+    ]
+    doubtful = []
+    for label, column, weighting in COMFORT_CHANNELS:
+        m, (aw_unit, vdv_unit) = metrics[label], _units(column)
+        reaction = m.label if weighting in LABELLED_WEIGHTINGS else \
+            "none: Annex C labels translational a_w only"
+        units = f"{aw_unit}; {vdv_unit}"
+        lines.append(f"{label:<22} {weighting:>9} {m.a_w:10.4g} {m.vdv:10.4g}  {units:<19} "
+                     f"{reaction}")
+        # ISO 2631-1 6.3: the basic r.m.s. method may underestimate beyond these ratios
+        if m.mtvv_ratio > 1.5 or m.vdv_ratio > 1.75:
+            doubtful.append(f"{label} (MTVV/a_w = {m.mtvv_ratio:.2f}, "
+                            f"VDV/(a_w T^1/4) = {m.vdv_ratio:.2f})")
+    if doubtful:
+        lines.append("ISO 2631-1 6.3: the r.m.s. may underestimate (MTVV/a_w > 1.5 or "
+                     "VDV/(a_w T^1/4) > 1.75) at " + "; ".join(doubtful))
+    return lines
+
+
 def format_table(result: Result, extra_rows=()) -> str:
-    """A plain-text table: one row per acceleration (peak, RMS), then the bridge and tyres."""
+    """A plain-text table: one row per acceleration (peak, RMS), the bridge and tyres, then
+    `extra_rows` (e.g. comfort_rows(result)) after a blank line."""
     lines = [f"{'quantity':<22} {'peak |a|':>12} {'rms':>12}  unit"]
     for label, column in ACCELERATIONS:
         a = result[column]
         lines.append(f"{label:<22} {np.abs(a).max():12.4g} {rms(a):12.4g}  {unit_of(column)}")
-    lines.extend(extra_rows)
     deflection = result["midspan_deflection"]
     lines.append(f"{'midspan deflection':<22} {np.abs(deflection).max():12.4g} "
                  f"{'':>12}  m (peak |y(L/2, t)|)")
@@ -49,4 +150,13 @@ def format_table(result: Result, extra_rows=()) -> str:
     lowest = min(result[n].min() for n in forces)
     lift = "lift-off!" if result["contact_loss"].any() else "no lift-off"
     lines.append(f"{'min tyre force':<22} {lowest:12.6g} {'':>12}  N ({lift})")
+    extra = list(extra_rows)
+    if extra:
+        lines.append("")
+        lines.extend(extra)
     return "\n".join(lines)
+
+
+__all__ = ["ACCELERATIONS", "COMFORT_CHANNELS", "comfort_of", "comfort_rows", "format_table",
+           "rms", "sampling_rate", "summarize"]
+

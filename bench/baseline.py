@@ -1,0 +1,152 @@
+"""The same crossing solved the ordinary way: SymPy matrices -> lambdify -> scipy solve_ivp.
+
+    M x'' + C(t) x' + K(t) x = F(t)   (paper eq. 8, explicit modes 1..n)
+
+M, C, K, F come from `vbi.derivation.system.derive(MODEL, modes=n).matrices()` and are
+lambdified once with NumPy (CSE on). At each call the right-hand side evaluates the
+mode shapes phi_j(xi_k) = sqrt(2/L) sin(j pi xi_k / L) with NumPy, the road by the
+direct sum of its cosines (`vbi.road.Harmonics.profile/.slope`, not the table), and
+returns a fresh array (solve_ivp keeps references to the derivatives it is given;
+docs style.md). The crossing is integrated piecewise between the entry and exit
+instants (`Crossing.nodes`), the contact flags Lambda_k fixed on each piece.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from vbi import road as road_module
+
+
+class LambdifiedHalfCar:
+    """M and (C, K, F) of the explicit n-mode half car as NumPy functions.
+
+    M(params); CKF(params, flags, phi, dphi, r, dr, u_dot) with params in the kernel's
+    PARAMETER_NAMES order, flags (2,), phi and dphi (2, n) indexed [contact, mode],
+    r and dr (2,) the road height (m) and slope (m/m) under each contact, u_dot in m/s.
+    """
+
+    def __init__(self, modes: int = 4):
+        import sympy as sp
+
+        from vbi.derivation.models.half_car import MODEL
+        from vbi.derivation.notation import u_dot
+        from vbi.derivation.system import derive
+
+        derived = derive(MODEL, modes=modes)
+        M, C, K, F = derived.matrices()
+        real = lambda name: sp.Symbol(name, real=True)  # noqa: E731  (as notation.symbol)
+        contacts = range(1, 3)
+        flags = [real(f"Lambda_{k}") for k in contacts]
+        phi = [[real(f"phi_{j}_{k}") for j in range(1, modes + 1)] for k in contacts]
+        dphi = [[real(f"dphi_{j}_{k}") for j in range(1, modes + 1)] for k in contacts]
+        r = [real(f"r_{k}") for k in contacts]
+        dr = [real(f"dr_{k}") for k in contacts]
+        params = list(derived.parameters)
+        args = [params, flags, phi, dphi, r, dr, u_dot]
+        known = set(params) | set(flags) | {*sum(phi, []), *sum(dphi, []), *r, *dr, u_dot}
+        unknown = set().union(*(m.free_symbols for m in (M, C, K, F))) - known
+        if unknown:
+            raise ValueError(f"matrices depend on unexpected symbols: {sorted(map(str, unknown))}")
+        self.modes = modes
+        self.n_vehicle = derived.n_vehicle
+        self.M = sp.lambdify([params], M, "numpy")
+        self.CKF = sp.lambdify(args, [C, K, F], "numpy", cse=True)
+
+
+def numpy_rhs(system: LambdifiedHalfCar, params, harmonics, flags):
+    """dX/dt = [x', M^-1 (F - C x' - K x)] at (t, X), a new array at every call."""
+    params = np.asarray(params, float)
+    L, u0, v, a, b1, b2 = params[[0, 4, 5, 6, 13, 14]]
+    offsets = np.array([b1, -b2])
+    mode = np.arange(1, system.modes + 1)
+    M_inv = np.linalg.inv(system.M(params))  # M is constant: invert it once
+    nq = system.n_vehicle + system.modes
+    amplitude = math.sqrt(2.0 / L)
+    flags = np.asarray(flags, float)
+
+    def rhs(t, X):
+        xi = u0 + v * t + 0.5 * a * t * t + offsets
+        angle = np.outer(xi, mode) * (np.pi / L)
+        phi = amplitude * np.sin(angle)
+        dphi = amplitude * (np.pi / L) * mode * np.cos(angle)
+        r, dr = harmonics.profile(xi), harmonics.slope(xi)
+        C, K, F = system.CKF(params, flags, phi, dphi, r, dr, v + a * t)
+        x, x_dot = X[:nq], X[nq:]
+        x_ddot = M_inv @ (F[:, 0] - C @ x_dot - K @ x)
+        return np.concatenate((x_dot, x_ddot))
+
+    return rhs
+
+
+def flags_at(t, params, L):
+    """Lambda_k = 1 while contact k is on the bridge, 0 < xi_k < L (paper eq. 7)."""
+    u0, v, a, b1, b2 = np.asarray(params)[[4, 5, 6, 13, 14]]
+    xi = u0 + v * t + 0.5 * a * t * t + np.array([b1, -b2])
+    return ((0.0 < xi) & (xi < L)).astype(float)
+
+
+def static_state(system: LambdifiedHalfCar, params, harmonics):
+    """Static equilibrium at t = 0 on the road, bridge at rest: K_vv p = F_v."""
+    L = params[0]
+    flags = flags_at(0.0, params, L)
+    rhs_zero = numpy_rhs(system, params, harmonics, flags)
+    nv, nq = system.n_vehicle, system.n_vehicle + system.modes
+    state = np.zeros(2 * nq)
+    f = rhs_zero(0.0, state)[nq:nq + nv]  # M_vv^-1 F_v (vehicle rows of M are their own)
+    A = np.empty((nv, nv))
+    for j in range(nv):
+        unit = np.zeros(2 * nq)
+        unit[j] = 1.0
+        A[:, j] = rhs_zero(0.0, unit)[nq:nq + nv] - f
+    state[:nv] = np.linalg.solve(A, -f)
+    return state
+
+
+def solve_crossing(system: LambdifiedHalfCar, params, road_section, nodes, t_eval,
+                   rtol=1e-6, atol=1e-9):
+    """States at t_eval (s) of the crossing by RK45, piecewise between the nodes.
+
+    The road's harmonics are generated here from the scenario's road section (the
+    same `vbi.road.from_config` as the vbi run). Returns (states (len(t_eval), 2 nq),
+    harmonics, number of right-hand-side evaluations).
+    """
+    if getattr(road_section, "contact_length", 0.0):
+        raise ValueError("the baseline models point contacts: road.contact_length must be 0")
+    harmonics = road_module.from_config(road_section)
+    if not isinstance(harmonics, road_module.Harmonics):
+        raise ValueError("the baseline sums harmonics: the road must be ISO 8608 or smooth")
+    L = params[0]
+    state = static_state(system, params, harmonics)
+    t_eval = np.asarray(t_eval)
+    pieces, evaluations = [], 0
+    for start, end in zip(nodes[:-1], nodes[1:], strict=True):
+        last = end == nodes[-1]
+        inside = (t_eval >= start) & ((t_eval <= end) if last else (t_eval < end))
+        times = np.append(t_eval[inside], end) if not last else t_eval[inside]
+        flags = flags_at(0.5 * (start + end), params, L)
+        sol = solve_ivp(numpy_rhs(system, params, harmonics, flags), (start, end), state,
+                        method="RK45", rtol=rtol, atol=atol, t_eval=times)
+        if sol.status != 0:
+            raise RuntimeError(f"solve_ivp failed on [{start}, {end}] s: {sol.message}")
+        evaluations += sol.nfev
+        pieces.append(sol.y[:, :inside.sum()].T)
+        state = sol.y[:, -1]
+    return np.concatenate(pieces), harmonics, evaluations
+
+
+def accelerations(system: LambdifiedHalfCar, params, harmonics, nodes, t_eval, states):
+    """x'' at each t_eval from the equations (flags of the piece that starts there)."""
+    L = params[0]
+    nq = system.n_vehicle + system.modes
+    out = np.empty((len(t_eval), nq))
+    for start, end in zip(nodes[:-1], nodes[1:], strict=True):
+        last = end == nodes[-1]
+        inside = np.flatnonzero((t_eval >= start) & ((t_eval <= end) if last else (t_eval < end)))
+        rhs = numpy_rhs(system, params, harmonics, flags_at(0.5 * (start + end), params, L))
+        for s in inside:
+            out[s] = rhs(t_eval[s], states[s])[nq:]
+    return out

@@ -1,0 +1,221 @@
+"""bench_sweep: crossings per second of the paper's scenario, batched kernel vs the rest.
+
+    .venv/bin/python bench/bench_sweep.py [--cases 64] [--repeats 5]
+
+A report, not a test (exit 0 whatever the verdicts). The paper's scenario (half car at
+72 km/h over the 100 m bridge, 4 modes, dt = 1e-3 s, class A road of 1000 harmonics),
+one road realisation per case (seeds 1..N), all metrics of `vbi sweep` per case. Rates
+in crossings per second, best (and median) of interleaved repeats, all in this run:
+
+1. batched kernel: `vbi.batch.integrate` (rk4_batch) on prepared, packed cases, with
+   numba.set_num_threads(1) and (2); target: 2 threads / 1 thread >= 1.8.
+2. the sweep's pipeline: `vbi.batch.prepare` (one Crossing per case: validation,
+   step-size checks, road table, grid, on 2 threads) + `vbi.batch.run`.
+3. a Python loop over the single-case path, as a user writes it:
+   `Crossing(scenario).run()` then `vbi.summary.summarize` (peaks, RMS, ISO 2631-1 a_w
+   and VDV, deflection, tyre forces) and the peak static deflection (numpy) per case;
+   target: batched kernel (2 threads) / loop >= 5.
+4. scipy.integrate.solve_ivp per case (RK45, rtol 1e-6, atol 1e-9) on the generated
+   kernel's right-hand side (the same equations and road table; a fresh array per call),
+   piecewise between the entry and exit instants, states at the same grid, metrics as
+   in 3; a few cases only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+
+import numba
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from vbi import batch
+from vbi.params import Scenario
+from vbi.simulate import Crossing
+from vbi.summary import summarize
+
+ROWS = []
+
+
+def row(measure, value, target="-", ok=None):
+    verdict = "info" if ok is None else ("PASS" if ok else "FAIL")
+    ROWS.append((measure, value, target, verdict))
+    print(f"  {measure}: {value}" + (f"  [target {target}: {verdict}]" if ok is not None else ""),
+          flush=True)
+
+
+def scenarios(n):
+    return [Scenario().replace(**{"road.seed": seed}) for seed in range(1, n + 1)]
+
+
+def static_peak(crossing, result):
+    """max |y_static(L/2)| under the static tyre forces at the axles' positions (numpy)."""
+    L, EI = crossing.scenario.bridge.L, crossing.scenario.bridge.EI
+    j = np.arange(1, crossing.n_modes + 1)
+    stiffness = EI * (j * np.pi / L) ** 4
+    mid = np.sqrt(2 / L) * np.sin(j * np.pi / 2)
+    loads = [result["tyre_force_1"][0], result["tyre_force_2"][0]]  # at rest at t = 0
+    total = 0.0
+    for load, offset in zip(loads, crossing.offsets, strict=True):
+        xi = result["x_front"] - max(crossing.offsets) + offset
+        phi = np.where((xi > 0) & (xi < L), 1.0, 0.0)[:, None] * np.sqrt(2 / L) * np.sin(
+            np.outer(xi, j) * np.pi / L)
+        total = total + load * (phi * (mid / stiffness)).sum(axis=1)
+    return np.abs(total).max()
+
+
+def user_metrics(crossing, result):
+    """What a user computes per case from the histories (all of vbi sweep's metrics:
+    summarize has the peaks, RMS, ISO 2631-1 a_w and VDV, deflection and tyre forces)."""
+    out = summarize(result)
+    out["daf"] = np.abs(result["midspan_deflection"]).max() / static_peak(crossing, result)
+    return out
+
+
+def python_loop(cases):
+    return [user_metrics(c := Crossing(s), c.run()) for s in cases]
+
+
+def solve_ivp_case(scenario):
+    """One case by solve_ivp on the kernel's rhs, then the user's metrics (see docstring)."""
+    crossing = Crossing(scenario)
+    kernel, params, road = crossing.kernel, crossing.params, crossing.road
+    flags = np.empty(kernel.N_CONTACTS)
+
+    def rhs(t, x):
+        out = np.empty_like(x)  # fresh: solve_ivp keeps the derivatives it is given
+        kernel.rhs(t, x, params, road, flags, out)
+        return out
+
+    state, time_grid, evaluations = crossing.initial_state(), crossing.time, 0
+    nq = state.size // 2
+    states = np.empty((time_grid.size, 2 * nq))
+    accelerations = np.empty((time_grid.size, nq))
+    outputs = np.empty((time_grid.size, len(kernel.OUTPUT_NAMES)))
+    slope = np.empty(2 * nq)
+    for start, end in zip(crossing.nodes[:-1], crossing.nodes[1:], strict=True):
+        last = end == crossing.nodes[-1]
+        inside = np.flatnonzero((time_grid >= start)
+                                & ((time_grid <= end) if last else (time_grid < end)))
+        kernel.contact_flags(0.5 * (start + end), params, flags)
+        t_eval = time_grid[inside] if last else np.append(time_grid[inside], end)
+        sol = solve_ivp(rhs, (start, end), state, method="RK45", rtol=1e-6, atol=1e-9,
+                        t_eval=t_eval)
+        evaluations += sol.nfev
+        states[inside] = sol.y[:, :inside.size].T
+        state = sol.y[:, -1]
+        # the user's histories: accelerations and outputs at the grid, this piece's flags
+        for s in inside:
+            kernel.rhs(time_grid[s], states[s], params, road, flags, slope)
+            accelerations[s] = slope[nq:]
+            kernel.outputs(time_grid[s], states[s], params, road, flags, outputs[s])
+    x_front = crossing.u0 + max(crossing.offsets) + crossing.speed * time_grid
+    from vbi.result import Result
+
+    result = Result.from_kernel(kernel, crossing, time_grid, x_front, states, accelerations,
+                                outputs)
+    return user_metrics(crossing, result), evaluations
+
+
+def median_time(call, repeats):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cases", type=int, default=64, help="cases per batch")
+    parser.add_argument("--repeats", type=int, default=9)
+    parser.add_argument("--loop-cases", type=int, default=16)
+    parser.add_argument("--ivp-cases", type=int, default=2)
+    args = parser.parse_args()
+    cores = len(os.sched_getaffinity(0))
+    load = os.getloadavg()
+    print(f"python {platform.python_version()}, numba {numba.__version__} "
+          f"(threading layer after the first call below), {cores} CPUs, "
+          f"load average {load[0]:.2f}")
+    if load[0] > 0.5:
+        print("NOTE: the machine is busy; the ratios are the numbers to trust")
+
+    cases = scenarios(args.cases)
+    crossings = batch.prepare(cases, cores)
+    kernel = crossings[0].kernel
+    packed = batch.pack(crossings)
+    batch.integrate(kernel, packed)  # load or compile the kernels
+    print(f"threading layer: {numba.threading_layer()}; {crossings[0].time.size - 1} RK4 steps "
+          f"per crossing; {args.cases} cases per batch")
+
+    def kernel_run(threads):
+        def call():  # integrate overwrites only the metrics and failures of `packed`
+            numba.set_num_threads(threads)
+            batch.integrate(kernel, packed)
+        return call
+
+    def packing():
+        batch.pack(crossings)
+
+    def pipeline():
+        numba.set_num_threads(min(2, cores))
+        batch.run(batch.prepare(cases, min(2, cores)))
+
+    loop_cases = cases[:args.loop_cases]
+    python_loop(loop_cases[:1])
+    timings = {k: [] for k in ("pack", "k1", "k2", "pipeline", "loop")}
+    for _ in range(args.repeats):  # interleaved, so a change of load hits all alike
+        timings["pack"].append(median_time(packing, 1))
+        timings["k1"].append(median_time(kernel_run(1), 1))
+        timings["k2"].append(median_time(kernel_run(min(2, cores)), 1))
+        timings["pipeline"].append(median_time(pipeline, 1))
+        timings["loop"].append(median_time(lambda: python_loop(loop_cases), 1))
+    numba.set_num_threads(cores)
+    counts = dict(k1=args.cases, k2=args.cases, pipeline=args.cases, loop=args.loop_cases)
+    rate = {k: counts[k] / min(timings[k]) for k in counts}  # best of the repeats
+    typical = {k: counts[k] / statistics.median(timings[k]) for k in counts}
+    t = {"pack": statistics.median(timings["pack"])}
+
+    # solve_ivp per case, and the check that it agrees with the batched kernel
+    start = time.perf_counter()
+    ivp = [solve_ivp_case(s) for s in cases[:args.ivp_cases]]
+    rate["ivp"] = args.ivp_cases / (time.perf_counter() - start)
+    table = batch.run(crossings[:args.ivp_cases])
+    worst = max(abs(m["passenger seat: peak |a|"] / table["y_s2_ddot_peak [m/s^2]"][i] - 1)
+                for i, (m, _) in enumerate(ivp))
+
+    print(f"\nrates: best of {args.repeats} interleaved repeats (median in brackets); "
+          "the verdicts use the best, the least disturbed by other work on the machine")
+    def both(k):
+        return f"{rate[k]:.1f} ({typical[k]:.1f})"
+
+    row("batched kernel, 1 thread [crossings/s]", both("k1"))
+    row("batched kernel, 2 threads [crossings/s]", both("k2"))
+    row("  2 threads / 1 thread", f"{rate['k2'] / rate['k1']:.2f} "
+        f"({typical['k2'] / typical['k1']:.2f})", ">= 1.8", rate["k2"] / rate["k1"] >= 1.8)
+    row("packing (initial states, Wk sections) per case [ms]",
+        f"{1e3 * t['pack'] / args.cases:.2f}")
+    row("sweep pipeline (prepare + batch.run), 2 threads [crossings/s]", both("pipeline"))
+    row("Python loop over Crossing.run() + metrics [crossings/s]", both("loop"))
+    row("  batched kernel (2 threads) / Python loop", f"{rate['k2'] / rate['loop']:.1f} "
+        f"({typical['k2'] / typical['loop']:.1f})", ">= 5", rate["k2"] / rate["loop"] >= 5)
+    row("  sweep pipeline (2 threads) / Python loop", f"{rate['pipeline'] / rate['loop']:.1f} "
+        f"({typical['pipeline'] / typical['loop']:.1f})")
+    row(f"solve_ivp RK45 per case [crossings/s] ({ivp[0][1]} rhs calls)", f"{rate['ivp']:.3f}")
+    row("  batched kernel (2 threads) / solve_ivp", f"{rate['k2'] / rate['ivp']:.0f}")
+    row("  solve_ivp vs batched: peak passenger-seat accel. rel. diff", f"{worst:.1e}",
+        "<= 1e-3", worst <= 1e-3)
+    load = os.getloadavg()
+    fails = [r[0].strip() for r in ROWS if r[3] == "FAIL"]
+    print(f"{sum(r[3] == 'PASS' for r in ROWS)} PASS, {len(fails)} FAIL"
+          + (f" ({'; '.join(fails)})" if fails else "") + f"; load average {load[0]:.2f} after")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

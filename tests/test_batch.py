@@ -1,0 +1,146 @@
+"""The batched kernel (rk4_batch via vbi.batch) against the single-case path and closed forms."""
+
+import numba
+import numpy as np
+import pytest
+
+from vbi import batch, comfort
+from vbi.errors import SimulationError
+from vbi.params import Scenario
+from vbi.simulate import Crossing
+
+#: the comfort channels of `vbi simulate`'s summary (ISO 2631-1 Table A.2 weightings)
+CHANNELS = (("y_s1_ddot", "Wk"), ("y_s2_ddot", "Wk"), ("y_a_ddot", "Wk"), ("theta_ddot", "We"))
+#: the static axle loads of eq. (3) for the paper's vehicle (paper notes, worked by hand)
+STATIC_AXLE_LOADS_N = (11608.14, 9698.69)
+
+SCENARIOS = [
+    Scenario(),
+    Scenario().replace(**{"road.class": "C", "road.seed": 11, "vehicle.speed_kmh": 108.0}),
+    Scenario().replace(**{"bridge.modes": 8, "bridge.EI": 4e9, "road.class": "B",
+                          "run.approach": 5.0, "run.run_out": 3.0}),
+    Scenario().replace(**{"vehicle.acceleration": 1.5, "vehicle.speed_kmh": 50.0,
+                          "road.class": "D", "run.surface_velocity": "partial"}),
+    # the rear axle enters the bridge at step 256, a window boundary of crossing_metrics
+    Scenario().replace(**{"vehicle.speed_kmh": 42.09}),
+    # shorter than one window of crossing_metrics (WINDOW_STEPS rows)
+    Scenario().replace(**{"bridge.L": 4.0, "bridge.modes": 1, "vehicle.speed_kmh": 108.0,
+                          "road.class": "B"}),
+]
+
+
+def reference_metrics(crossing):
+    """The metrics of a single run, from its Result histories with numpy and vbi.comfort."""
+    result = crossing.run()
+    fs = (result.time.size - 1) / result.time[-1]
+    out = {}
+    for dof in crossing.kernel.VEHICLE_DOFS:
+        a = result[f"{dof}_ddot"]
+        out[f"{dof}_ddot_peak"] = np.abs(a).max()
+        out[f"{dof}_ddot_rms"] = np.sqrt(np.mean(a**2))
+    for column, weighting in CHANNELS:
+        a = result[column]
+        if result.time[-1] >= 1.0:  # comfort_metrics needs 1 s for its MTVV
+            iso = comfort.comfort_metrics(a, fs, weighting)
+            a_w, vdv = iso.a_w, iso.vdv
+        else:
+            weighted = comfort.weight(a, fs, weighting)
+            a_w, vdv = np.sqrt(np.mean(weighted**2)), (np.sum(weighted**4) / fs) ** 0.25
+        out[f"{column}_a_w_{weighting}"], out[f"{column}_vdv_{weighting}"] = a_w, vdv
+    for force in ("tyre_force_1", "tyre_force_2"):
+        out[f"{force}_min"] = result[force].min()
+    out["midspan_deflection_peak"] = np.abs(result["midspan_deflection"]).max()
+    return out
+
+
+@pytest.fixture(scope="module")
+def crossings():
+    return [Crossing(s) for s in SCENARIOS]
+
+
+def test_batched_cases_equal_single_crossing_runs_to_1e_12(crossings):
+    kernels = {c.kernel.__name__ for c in crossings}
+    assert kernels == {"vbi.generated.half_car", "vbi.generated.half_car_partial"}
+    table = batch.run(crossings)
+    window = crossings[0].kernel.WINDOW_STEPS
+    assert crossings[-1].time.size - 1 < window
+    assert crossings[-2].time[window] == crossings[-2].nodes[1]
+    for i, crossing in enumerate(crossings):
+        for name, expected in reference_metrics(crossing).items():
+            column = next(c for c in table if c.startswith(name + " ["))
+            assert table[column][i] == pytest.approx(expected, rel=1e-12, abs=0), (i, name)
+        lift = crossing.run()["contact_loss"].any()
+        assert table["lift_off [-]"][i] == lift
+
+
+def test_weighted_a_w_equals_comfort_metrics_of_the_same_history(crossings):
+    crossing = crossings[1]  # class C road at 108 km/h
+    table = batch.run([crossing], groups=("comfort",))
+    result = crossing.run()
+    fs = batch.sampling_rate(crossing)
+    assert fs == pytest.approx(1 / crossing.scenario.run.dt, rel=2e-3)
+    for column, weighting in CHANNELS:
+        iso = comfort.comfort_metrics(result[column], fs, weighting)
+        unit = "rad" if column == "theta_ddot" else "m"
+        assert table[f"{column}_a_w_{weighting} [{unit}/s^2]"][0] == pytest.approx(
+            iso.a_w, rel=1e-12)
+        assert table[f"{column}_vdv_{weighting} [{unit}/s^1.75]"][0] == pytest.approx(
+            iso.vdv, rel=1e-12)
+        assert iso.a_w > 0.1  # a rough road: the metric is not trivially zero
+    assert len(table) == 2 * len(CHANNELS)
+
+
+def test_metrics_do_not_depend_on_chunk_order_or_threads(crossings):
+    previous = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        alone = [batch.run([c]) for c in crossings]
+        numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
+        together = batch.run(crossings[::-1])
+    finally:
+        numba.set_num_threads(previous)
+    n = len(crossings)
+    for i in range(n):
+        for column, values in alone[i].items():
+            assert values[0] == together[column][n - 1 - i], (i, column)  # bit for bit
+
+
+def influence_midspan(xi, L, EI):
+    """Midspan deflection of a simply supported beam under a unit load at xi (m/N)."""
+    a = np.minimum(xi, L - xi)
+    return np.where((xi > 0) & (xi < L), a * (3 * L**2 - 4 * a**2) / (48 * EI), 0.0)
+
+
+def test_static_peak_deflection_matches_the_euler_bernoulli_influence_line():
+    scenario = Scenario().replace(**{"bridge.modes": 16, "road.class": "smooth"})
+    crossing = Crossing(scenario)
+    table = batch.run([crossing], groups=("deflection",))
+    L, EI = scenario.bridge.L, scenario.bridge.EI
+    v = scenario.vehicle
+    front = np.linspace(0, L + v.b1 + v.b2, 200001)
+    p1, p2 = STATIC_AXLE_LOADS_N
+    static = (p1 * influence_midspan(front, L, EI)
+              + p2 * influence_midspan(front - v.b1 - v.b2, L, EI))
+    # 16 sine modes: the truncated series is within 1e-5 of the closed form at midspan
+    assert table["midspan_deflection_static_peak [m]"][0] == pytest.approx(static.max(),
+                                                                           rel=1e-4)
+
+
+def test_daf_tends_to_one_for_a_slow_crossing_of_a_stiff_bridge():
+    # f1 = 0.70 Hz, v = 1 m/s: speed parameter v / (2 f1 L) = 0.007, quasi-static
+    slow = Scenario().replace(**{"bridge.EI": 4e11, "road.class": "smooth",
+                                 "vehicle.speed_kmh": 3.6})
+    fast = slow.replace(**{"vehicle.speed_kmh": 120.0})
+    table = batch.run([Crossing(slow), Crossing(fast)], groups=("deflection",))
+    assert table["daf [-]"][0] == pytest.approx(1.0, abs=0.01)
+    assert table["daf [-]"][1] > 1.02  # and dynamic amplification at speed
+
+
+def test_non_finite_state_raises_simulation_error(crossings):
+    crossing = crossings[0]
+    arguments = list(batch.pack([crossing]))
+    arguments[2] = arguments[2].copy()
+    arguments[2][0] = np.nan  # initial body displacement
+    with pytest.raises(SimulationError, match="non-finite at step 1"):
+        batch.integrate(crossing.kernel, arguments)
+    assert np.isnan(arguments[-2]).all()

@@ -1,0 +1,226 @@
+"""`vbi sweep`: the grid and its seeds, the table, resuming after a kill, Dask, bad input."""
+
+import json
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+import pyarrow.parquet as pq
+import pytest
+
+from vbi import __version__, batch, study
+from vbi.cli import main
+from vbi.generated import half_car
+from vbi.simulate import Crossing
+from vbi.sweep import Parts, provenance, run_chunk
+
+VBI = [sys.executable, "-m", "vbi.cli"]
+
+#: 2 x 2 x 2 x 6 = 48 cases in 16 chunks of 3
+STUDY = """\
+[road]
+seed = 7
+
+[axes]
+bridge.EI = [4e9, 4e11]
+road.class = ["A", "C"]
+vehicle.speed_kmh = {start = 54, stop = 90, num = 2}
+road.realisations = 6
+
+[study]
+chunk = 3
+"""
+
+
+def write(folder, name, text):
+    path = folder / name
+    path.write_text(text)
+    return path
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """(study path, table) of one uninterrupted local run of STUDY."""
+    folder = tmp_path_factory.mktemp("reference")
+    path = write(folder, "study.toml", STUDY)
+    out = folder / "results.parquet"
+    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
+    return path, pd.read_parquet(out), out
+
+
+def test_grid_is_the_row_major_product_with_seeds_spawned_by_case_index():
+    s = study.parse(STUDY)
+    assert s.shape == (2, 2, 2, 6) and s.n_cases == 48 and s.n_chunks == 16
+    children = np.random.SeedSequence(7).spawn(48)
+    for i in (0, 1, 7, 47):
+        row, scenario = s.case(i)
+        ei, road_class, speed, realisation = np.unravel_index(i, s.shape)
+        assert row["bridge.EI [N m^2]"] == [4e9, 4e11][ei] == scenario.bridge.EI
+        assert row["road.class [-]"] == ["A", "C"][road_class] == scenario.road.class_
+        assert row["vehicle.speed_kmh [km/h]"] == [54.0, 90.0][speed]
+        assert row["road.realisation [-]"] == realisation
+        expected = int(children[i].generate_state(1, np.uint64)[0]) >> 11
+        assert row["road.seed [-]"] == expected == scenario.road.seed
+    common = study.parse(STUDY + "common_roads = true\n")
+    seeds = {common.case(i)[1].road.seed for i in range(0, 48, 6)}  # realisation 0 everywhere
+    assert len(seeds) == 1
+    assert len({s.case(i)[1].road.seed for i in range(48)}) == 48
+
+
+def test_table_rows_equal_single_runs_with_units_and_provenance(reference):
+    path, table, out = reference
+    assert len(table) == 48
+    assert list(table.columns[:6]) == ["case [-]", "bridge.EI [N m^2]", "road.class [-]",
+                                       "vehicle.speed_kmh [km/h]", "road.realisation [-]",
+                                       "road.seed [-]"]
+    assert all(c.endswith("]") for c in table.columns)
+    s = study.parse(path.read_text())
+    for i in (5, 42):
+        _, scenario = s.case(i)
+        result = Crossing(scenario).run()
+        row = table.iloc[i]
+        assert row["y_s2_ddot_peak [m/s^2]"] == pytest.approx(
+            np.abs(result["y_s2_ddot"]).max(), rel=1e-12)
+        assert row["y_a_ddot_rms [m/s^2]"] == pytest.approx(
+            np.sqrt(np.mean(result["y_a_ddot"] ** 2)), rel=1e-12)
+        assert row["tyre_force_2_min [N]"] == pytest.approx(result["tyre_force_2"].min(),
+                                                            rel=1e-12)
+    meta = json.loads(pq.read_schema(out).metadata[b"vbi"])
+    sidecar = json.loads(out.with_name(out.name + ".json").read_text())
+    assert meta == sidecar
+    assert meta["study_toml"] == STUDY and meta["vbi_version"] == __version__
+    assert meta["kernels"] == {"vbi.generated.half_car": half_car.INPUT_HASH}
+    assert not Parts(out).folder.exists()
+
+
+def test_csv_output_holds_the_same_table(reference, tmp_path):
+    path, table, _ = reference
+    out = tmp_path / "results.csv"
+    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
+    back = pd.read_csv(out, dtype={"road.seed [-]": np.uint64})
+    pd.testing.assert_frame_equal(back, table, check_dtype=False, check_exact=True)
+    assert json.loads((tmp_path / "results.csv.json").read_text())["n_cases"] == 48
+
+
+def test_sweep_killed_midway_resumes_to_the_uninterrupted_table(reference, tmp_path):
+    path, table, _ = reference
+    study_file = write(tmp_path, "study.toml", STUDY)
+    out = tmp_path / "results.parquet"
+    parts = Parts(out)
+    sweep = subprocess.Popen([*VBI, "sweep", str(study_file), "--out", str(out), "--quiet"],
+                             stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 120
+    while not parts.done() and sweep.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.002)
+    sweep.send_signal(signal.SIGKILL)
+    sweep.wait()
+    assert sweep.returncode == -signal.SIGKILL
+    finished = parts.done()
+    assert 0 < len(finished) < 16 and not out.exists()
+    # a plain rerun neither overwrites nor resumes silently
+    assert main(["sweep", str(study_file), "--out", str(out), "--quiet"]) == 2
+    assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
+
+
+def partial_run(folder, text=STUDY):
+    """A study file and a partial run of it (chunk 0 done), as a killed sweep leaves them."""
+    study_file = write(folder, "study.toml", text)
+    out = folder / "results.parquet"
+    s = study.load(study_file)
+    parts = Parts(out)
+    parts.start(provenance(s))
+    parts.write(0, run_chunk(s, 0, threads=1)[0])
+    return study_file, out, parts
+
+
+def test_resume_refuses_a_study_file_changed_since_the_partial_run(tmp_path, capsys):
+    study_file, out, parts = partial_run(tmp_path)
+    study_file.write_text(STUDY.replace("4e11", "4e10"))
+    assert main(["sweep", str(study_file), "--out", str(out), "--resume"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "has changed since the partial run" in err
+    assert parts.done() == {0} and not out.exists()
+
+
+def test_resume_refuses_a_partial_run_made_by_other_vbi_sources(tmp_path, capsys):
+    study_file, out, parts = partial_run(tmp_path)
+    manifest = json.loads(parts.manifest.read_text())
+    parts.manifest.write_text(json.dumps(dict(manifest, vbi_sources_sha256="0" * 64)))
+    assert main(["sweep", str(study_file), "--out", str(out), "--resume"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "used vbi_sources_sha256 = 000" in err
+
+
+def test_existing_output_is_kept_without_force(reference, tmp_path, capsys):
+    path, table, _ = reference
+    out = tmp_path / "results.parquet"
+    out.write_bytes(b"precious")
+    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 2
+    assert "exists; use --force" in capsys.readouterr().err
+    assert out.read_bytes() == b"precious"
+    assert main(["sweep", str(path), "--out", str(out), "--quiet", "--force"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
+
+
+def test_local_dask_cluster_of_two_workers_gives_the_same_table(reference, tmp_path):
+    path, table, _ = reference
+    out = tmp_path / "results.parquet"
+    assert main(["sweep", str(path), "--out", str(out), "--quiet", "--workers", "2"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
+
+
+AXES = "[axes]\n"
+BAD = [
+    (AXES + "bridge.EJ = [4e9]\n", "[axes] bridge.EJ: unknown parameter; did you mean "
+                                   "'bridge.EI'?"),
+    (AXES + "road.realisation = 10\n", "did you mean 'road.realisations'?"),
+    (AXES + "bridge.EI = []\n", "[axes] bridge.EI: the axis is empty"),
+    (AXES + "vehicle.speed_kmh = {start = 36, stop = 72, num = 0}\n", "the axis is empty"),
+    (AXES + 'bridge.EI = [4e9, "stiff"]\n', "bridge.EI: 'stiff' is not allowed"),
+    (AXES + "bridge.modes = [4, 4.5]\n", "bridge.modes: 4.5 is not allowed"),
+    (AXES + "bridge.EI = [4e9, -1.0]\n", "bridge.EI: -1.0 N m^2 is not allowed; it must "
+                                         "be > 0"),
+    (AXES + 'road.class = ["A", "Z"]\n', "road.class: 'Z' is not one of"),
+    (AXES + "road.realisations = 0\n", "road.realisations: 0 is not allowed"),
+    # the step-size checks of a single run, for the combination that breaks them
+    (AXES + "vehicle.speed_kmh = [72, 144]\n", "run.dt: 0.001 s is too coarse"),
+    ("[study]\nmetrics = [\"comfrot\"]\n", "did you mean 'comfort'?"),
+]
+
+
+@pytest.mark.parametrize("text, message", BAD)
+def test_bad_study_is_one_line_exit_2_and_writes_nothing(tmp_path, capsys, text, message):
+    path = write(tmp_path, "bad.toml", text)
+    out = tmp_path / "results.parquet"
+    assert main(["sweep", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("vbi: error: ") and err.count("\n") == 1
+    assert message in err
+    assert list(tmp_path.iterdir()) == [path]
+
+
+def test_unreachable_scheduler_fails_in_one_line_within_10_s(tmp_path):
+    with socket.socket() as s:  # a port nobody listens on
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    path = write(tmp_path, "study.toml", "[axes]\nbridge.EI = [4e9]\n")
+    start = time.monotonic()
+    done = subprocess.run([*VBI, "sweep", str(path), "--out", str(tmp_path / "r.parquet"),
+                           "--scheduler", f"tcp://127.0.0.1:{port}"],
+                          capture_output=True, text=True, timeout=60)
+    assert time.monotonic() - start < 10
+    assert done.returncode == 2
+    assert done.stderr.startswith(f"vbi: error: --scheduler: cannot reach tcp://127.0.0.1:{port}")
+    assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+
+
+def test_batch_columns_follow_the_study_metrics():
+    kernel = half_car
+    assert batch.metric_columns(kernel, ("tyres",)) == ["tyre_force_1_min [N]",
+                                                        "tyre_force_2_min [N]", "lift_off [-]"]
+    assert "daf [-]" in batch.metric_columns(kernel, ("deflection",))

@@ -1,0 +1,179 @@
+"""Many crossings in one call of the generated batched kernel, metrics only.
+
+Each case is made ready by `vbi.simulate.Crossing` (the validation and step-size
+checks of a single run, its road table, time grid and initial state); the cases are
+packed into flat arrays and integrated by the kernel's `rk4_batch`, in parallel over
+cores (numba prange, one case per thread at a time), which calls the single-case
+`rk4` and keeps running metrics instead of histories. So a case's metrics are those
+of `Crossing(scenario).run()`, whatever the chunk or the number of threads.
+
+Metrics (columns with units):
+- accelerations: peak |p''| and RMS p'' of each vehicle DOF (seats, body bounce and
+  pitch, axles) over the run's samples;
+- comfort: ISO 2631-1 a_w (eq. 1) and VDV (eq. 5) of the channels of `vbi simulate`'s
+  summary (vbi.summary.COMFORT_CHANNELS: seats and body bounce with Wk, pitch with We;
+  vbi.comfort.digital_weighting, filter started at rest) at the grid's mean sampling
+  rate, as comfort.comfort_metrics of the same history;
+- deflection: peak |y(L/2, t)|, the peak static deflection under the static axle
+  loads at the same positions (same modes), and DAF = their ratio;
+- tyres: minimum force of each tyre (static + dynamic, N) and lift-off (any < 0).
+"""
+
+from __future__ import annotations
+
+import functools
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+import numba
+import numpy as np
+
+from . import comfort
+from .errors import SimulationError
+from .result import unit_of
+from .simulate import Crossing
+from .summary import COMFORT_CHANNELS
+
+#: a second-order section that passes its input unchanged (pads a shorter weighting)
+IDENTITY_SECTION = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+#: extra columns derived from the kernel's metrics
+DAF, LIFT_OFF = "daf [-]", "lift_off [-]"
+
+# the workqueue threading layer aborts on parallel kernels launched from two threads at once
+_KERNEL_LOCK = threading.Lock()
+
+
+def sampling_rate(crossing: Crossing) -> float:
+    """Mean sampling rate of the crossing's grid, Hz: steps / duration.
+
+    The grid's steps are equal within each segment between entry and exit instants
+    and at most run.dt, so they differ from this mean by a few parts in 1e4.
+    """
+    return (crossing.time.size - 1) / crossing.t_end
+
+
+def comfort_channels(kernel) -> list[tuple[int, str]]:
+    """(index in VEHICLE_DOFS, ISO 2631-1 weighting) of each comfort channel."""
+    dofs = kernel.VEHICLE_DOFS
+    return [(dofs.index(column.removesuffix("_ddot")), weighting)
+            for _, column, weighting in COMFORT_CHANNELS
+            if column.removesuffix("_ddot") in dofs]
+
+
+@functools.lru_cache(maxsize=1024)
+def weighting_sections(weightings: tuple, fs_hz: float) -> np.ndarray:
+    """(channel, section, 6) array of comfort.digital_weighting(w, fs_hz) for each weighting,
+    padded with IDENTITY_SECTION; once per sampling rate (cases on the same grid share it;
+    designing the filters costs about as much as a case's RK4)."""
+    designs = [comfort.digital_weighting(w, fs_hz) for w in weightings]
+    n = max((len(d) for d in designs), default=1)
+    sections = np.array([np.vstack([d] + [IDENTITY_SECTION] * (n - len(d))) for d in designs])
+    sections = sections.reshape(len(designs), n, 6)
+    sections.flags.writeable = False
+    return sections
+
+
+def prepare(scenarios, threads: int = 1) -> list[Crossing]:
+    """A Crossing per scenario (validated as a single run), built by `threads` threads
+    (the road tables' FFTs run without the GIL)."""
+    if threads <= 1 or len(scenarios) < 2:
+        return [Crossing(s) for s in scenarios]
+    with ThreadPoolExecutor(threads) as pool:
+        return list(pool.map(Crossing, scenarios))
+
+
+def _column(name: str, weighting: dict) -> str:
+    """Column name with unit of one of the kernel's metric names; a_w and VDV carry their
+    weighting (y_s1_ddot_a_w_Wk [m/s^2], theta_ddot_vdv_We [rad/s^1.75])."""
+    for suffix in ("_peak", "_rms", "_a_w", "_vdv", "_min"):
+        if name.endswith(suffix):
+            base = name[: -len(suffix)].removesuffix("_static")
+            unit = unit_of(base)
+            if suffix in ("_a_w", "_vdv"):
+                name = f"{name}_{weighting[base]}"
+                unit = unit.replace("s^2", "s^1.75") if suffix == "_vdv" else unit
+            return f"{name} [{unit}]"
+    raise ValueError(f"unknown metric {name}")
+
+
+def _weightings(kernel) -> dict:
+    return {f"{kernel.VEHICLE_DOFS[j]}_ddot": w for j, w in comfort_channels(kernel)}
+
+
+METRIC_GROUPS = {
+    "accelerations": lambda name: name.endswith(("_ddot_peak", "_ddot_rms")),
+    "comfort": lambda name: name.endswith(("_a_w", "_vdv")),
+    "deflection": lambda name: name.startswith("midspan_deflection") or name == DAF,
+    "tyres": lambda name: name.endswith("_min") or name == LIFT_OFF,
+}
+
+
+def metric_columns(kernel, groups=tuple(METRIC_GROUPS)) -> list[str]:
+    """Columns (with units) of the metric groups, in the kernel's order."""
+    names = [*kernel.batch_metric_names(_weighted(kernel)), DAF, LIFT_OFF]
+    keep = [n for n in names if any(METRIC_GROUPS[g](n) for g in groups)]
+    return [n if n in (DAF, LIFT_OFF) else _column(n, _weightings(kernel)) for n in keep]
+
+
+def _weighted(kernel) -> np.ndarray:
+    return np.array([j for j, _ in comfort_channels(kernel)], dtype=np.int64)
+
+
+def _offsets(arrays) -> np.ndarray:
+    return np.concatenate([[0], np.cumsum([a.size for a in arrays])]).astype(np.int64)
+
+
+def pack(crossings) -> tuple:
+    """The arguments of rk4_batch for crossings sharing one kernel (metrics zeroed)."""
+    kernel = crossings[0].kernel
+    times = [c.time for c in crossings]
+    states = [c.initial_state() for c in crossings]
+    roads = [c.road for c in crossings]
+    fs = np.array([sampling_rate(c) for c in crossings])
+    weightings = tuple(w for _, w in comfort_channels(kernel))
+    weighting = np.array([weighting_sections(weightings, f) for f in fs])
+    weighted = _weighted(kernel)
+    n_metrics = len(kernel.batch_metric_names(weighted))
+    return (np.concatenate(times), _offsets(times), np.concatenate(states), _offsets(states),
+            np.array([c.params for c in crossings]), np.concatenate(roads), _offsets(roads),
+            weighting, fs, weighted, np.zeros((len(crossings), n_metrics)),
+            np.zeros(len(crossings), dtype=np.int64))
+
+
+def integrate(kernel, arguments) -> np.ndarray:
+    """rk4_batch on packed arguments (dynamic scheduling, one case at a time per thread);
+    the metrics array, or SimulationError naming the first failed case."""
+    with _KERNEL_LOCK:
+        previous = numba.set_parallel_chunksize(1)
+        try:
+            kernel.rk4_batch(*arguments)
+        finally:
+            numba.set_parallel_chunksize(previous)
+    metrics, failed = arguments[-2], arguments[-1]
+    bad = np.flatnonzero(failed >= 0)
+    if bad.size:
+        i = int(bad[0])
+        raise SimulationError(f"case {i} of the chunk: the state became non-finite at step "
+                              f"{failed[i]}; nothing was written for its chunk")
+    return metrics
+
+
+def run(crossings, groups=tuple(METRIC_GROUPS)) -> dict[str, np.ndarray]:
+    """{column: values} of the metric groups for each crossing, in order."""
+    if not crossings:
+        return {}
+    by_kernel = {}
+    for i, c in enumerate(crossings):
+        by_kernel.setdefault(c.kernel.__name__, []).append(i)
+    kernel = crossings[0].kernel
+    names = kernel.batch_metric_names(_weighted(kernel))
+    values = np.empty((len(crossings), len(names)))
+    for indices in by_kernel.values():
+        group = [crossings[i] for i in indices]
+        values[indices] = integrate(group[0].kernel, pack(group))
+    table = {_column(n, _weightings(kernel)): values[:, j] for j, n in enumerate(names)}
+    table[DAF] = (table["midspan_deflection_peak [m]"]
+                  / table["midspan_deflection_static_peak [m]"])
+    forces = [c for c in table if c.startswith("tyre_force") and c.endswith("_min [N]")]
+    table[LIFT_OFF] = np.any([table[c] < 0 for c in forces], axis=0)
+    return {c: table[c] for c in metric_columns(kernel, groups)}

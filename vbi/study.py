@@ -1,0 +1,311 @@
+"""A parametric study: a base scenario, axes over any of its parameters, the full grid.
+
+A study file is a scenario file (the [bridge], [vehicle], [road], [run] sections of
+`vbi config`, the base of every case) plus
+
+    [axes]                                    # one axis per parameter, in this order
+    bridge.EI = [4e8, 4e9, 4e10, 4e11]        # a list of values
+    vehicle.speed_kmh = {start = 36, stop = 144, num = 19}   # numpy.linspace
+    bridge.L = {start = 20, stop = 160, num = 8, log = true} # numpy.geomspace
+    road.realisations = 100                   # R roughness realisations per case
+
+    [study]
+    metrics = ["accelerations", "comfort", "deflection", "tyres"]   # columns kept
+    chunk = 32              # cases per batched-kernel call (and per result part file)
+    common_roads = false    # true: realisation r has the same road in every case
+
+Cases are the cartesian product of the axes in file order, the last one varying
+fastest; the case index is the row-major index of the grid. With road.realisations,
+case i's road seed is drawn from numpy.random.SeedSequence(entropy = the base
+road.seed, spawn_key = (i,)), or (r,) with common_roads: it depends on the case (or
+realisation) index alone, never on chunks, order or workers, and a case reruns alone
+with `vbi simulate --set road.seed=<its seed>`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import hashlib
+import itertools
+import math
+import re
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import params
+from .errors import InputError
+from .params import Scenario
+
+REALISATIONS = "road.realisations"
+#: the column of the realisation index and of the derived road seed
+REALISATION, SEED = "road.realisation", "road.seed"
+#: metric groups a study can keep (see vbi.batch.METRIC_GROUPS)
+METRICS = ("accelerations", "comfort", "deflection", "tyres")
+STUDY_KEYS = {"metrics": METRICS, "chunk": 32, "common_roads": False}
+RANGE_KEYS = ("start", "stop", "num", "log")
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One swept parameter: its dotted name, its values (converted), its unit."""
+
+    name: str
+    values: tuple
+    unit: str
+
+    @property
+    def column(self) -> str:
+        return f"{self.name} [{self.unit}]"
+
+
+@dataclass(frozen=True)
+class Study:
+    """The grid of cases of a study file; `case(i)` gives case i's axis values and scenario."""
+
+    path: str
+    text: str
+    base: Scenario
+    axes: tuple[Axis, ...]
+    realisations: int  # 0: no realisations axis (the road seed is the base's or an axis)
+    realisation_position: int  # index of the realisations axis among all axes
+    metrics: tuple[str, ...]
+    chunk: int
+    common_roads: bool
+
+    @property
+    def sha256(self) -> str:
+        """sha256 of the study file's text: a partial run resumes only the same file."""
+        return hashlib.sha256(self.text.encode()).hexdigest()
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        sizes = [len(a.values) for a in self.axes]
+        if self.realisations:
+            sizes.insert(self.realisation_position, self.realisations)
+        return tuple(sizes)
+
+    @property
+    def n_cases(self) -> int:
+        return math.prod(self.shape)
+
+    @property
+    def n_chunks(self) -> int:
+        return -(-self.n_cases // self.chunk)
+
+    def chunk_cases(self, chunk: int) -> range:
+        """Case indices of chunk number `chunk`."""
+        return range(chunk * self.chunk, min((chunk + 1) * self.chunk, self.n_cases))
+
+    def columns(self) -> list[str]:
+        """Axis columns with units, in the table's order (case index first)."""
+        names = ["case [-]"] + [a.column for a in self.axes]
+        if self.realisations:
+            at = 1 + self.realisation_position
+            names[at:at] = [f"{REALISATION} [-]", f"{SEED} [-]"]
+        return names
+
+    def road_seed(self, case: int, realisation: int) -> int:
+        """Road seed of a case: SeedSequence(base road.seed, spawn_key=(index,)), 53 bits."""
+        key = realisation if self.common_roads else case
+        sequence = np.random.SeedSequence(self.base.road.seed, spawn_key=(key,))
+        # 53 bits: exact as a float, so `--set road.seed=...` reads it back unchanged
+        return int(sequence.generate_state(1, np.uint64)[0] >> np.uint64(11))
+
+    def case(self, i: int) -> tuple[dict, Scenario]:
+        """({column: value} of the axes, scenario) of case i (row-major grid index)."""
+        index = np.unravel_index(i, self.shape)
+        row, overrides = {"case [-]": i}, {}
+        position = list(index)
+        if self.realisations:
+            realisation = int(position.pop(self.realisation_position))
+        for axis, k in zip(self.axes, position, strict=True):
+            row[axis.column] = axis.values[k]
+            overrides[axis.name] = axis.values[k]
+        if self.realisations:
+            seed = self.road_seed(i, realisation)
+            row[f"{REALISATION} [-]"], row[f"{SEED} [-]"] = realisation, seed
+            overrides[SEED] = seed
+        return {c: row[c] for c in self.columns()}, self.base.replace(**overrides)
+
+    def configurations(self) -> list[Scenario]:
+        """One scenario per combination of the axes other than the road's phases (seed,
+        realisations): every check of a single run (validation, RK4 stability, road
+        resolution) depends on nothing else, so these cover every case's checks."""
+        axes = [a for a in self.axes if a.name != SEED]
+        combos = itertools.product(*(a.values for a in axes))
+        return [self.base.replace(**dict(zip([a.name for a in axes], values, strict=True)))
+                for values in combos]
+
+
+def known_parameters() -> list[str]:
+    """Every dotted name an axis may use."""
+    return [f"{s}.{params.key_of(f)}" for s in params.SECTIONS
+            for f in dataclasses.fields(getattr(Scenario(), s))] + [REALISATIONS]
+
+
+def _unknown(name: str) -> InputError:
+    close = difflib.get_close_matches(name, known_parameters(), n=1, cutoff=0.5)
+    hint = f"; did you mean '{close[0]}'?" if close else "; see `vbi simulate --help`"
+    return InputError(f"[axes] {name}: unknown parameter{hint}")
+
+
+def _flatten_axes(table: dict) -> dict:
+    """{'section.key': spec} from [axes], written `bridge.EI = ...` or `"bridge.EI" = ...`."""
+    out = {}
+    for key, value in table.items():
+        if "." in key:
+            items = [(key, value)]
+        elif isinstance(value, dict) and key in params.SECTIONS:
+            items = [(f"{key}.{k}", v) for k, v in value.items()]
+        else:
+            raise _unknown(key)
+        for name, spec in items:
+            if name in out:
+                raise InputError(f"[axes] {name}: given twice")
+            out[name] = spec
+    return out
+
+
+def _file_order(text: str, names) -> list[str]:
+    """The axis names in the order they are written: TOML groups dotted keys by their
+    first part (road.class and road.realisations together), so find each key's line."""
+    def position(item):
+        index, name = item
+        section, key = (re.escape(p) for p in name.split(".", 1))
+        pattern = (rf'^[ \t]*(?:"?{section}"?[ \t]*\.[ \t]*"?{key}"?|"{section}\.{key}")'
+                   rf"[ \t]*=")
+        match = re.search(pattern, text, re.MULTILINE)
+        return (match.start() if match else math.inf, index)
+
+    return [name for _, name in sorted(enumerate(names), key=position)]
+
+
+def _values(name: str, spec) -> list:
+    """The raw values of an axis: a list, or a {start, stop, num[, log]} range."""
+    if isinstance(spec, list):
+        values = spec
+    elif isinstance(spec, dict):
+        bad = [k for k in spec if k not in RANGE_KEYS]
+        if bad or not {"start", "stop", "num"} <= spec.keys():
+            raise InputError(f"[axes] {name}: a range is {{start = ..., stop = ..., num = ...}} "
+                             f"(optional log = true); got keys {', '.join(spec) or 'none'}")
+        start, stop, num, log = (spec.get(k, False) for k in RANGE_KEYS)
+        numbers = [v for v in (start, stop) if isinstance(v, int | float)
+                   and not isinstance(v, bool)]
+        if len(numbers) < 2:
+            raise InputError(f"[axes] {name}: range start and stop must be numbers, got "
+                             f"{start!r} and {stop!r}")
+        if isinstance(num, bool) or not isinstance(num, int) or num < 0:
+            raise InputError(f"[axes] {name}: range num = {num!r} is not allowed; it must be "
+                             "an integer >= 1")
+        if not isinstance(log, bool):
+            raise InputError(f"[axes] {name}: log = {log!r} must be true or false")
+        if log and not (start > 0 and stop > 0):
+            raise InputError(f"[axes] {name}: a log range needs start > 0 and stop > 0, got "
+                             f"{start!r} and {stop!r}")
+        values = (np.geomspace if log else np.linspace)(start, stop, num).tolist()
+    else:
+        values = [spec]
+    if not values:
+        raise InputError(f"[axes] {name}: the axis is empty; give at least one value")
+    for v in values:
+        if isinstance(v, list | dict):
+            raise InputError(f"[axes] {name}: {v!r} is not a single value")
+    return values
+
+
+def _axis(base: Scenario, name: str, spec) -> Axis:
+    """An axis whose every value is converted and validated as in a single run."""
+    try:
+        section, f = params.field_spec(name)
+    except InputError:
+        raise _unknown(name) from None
+    values = []
+    for raw in _values(name, spec):
+        try:
+            scenario = base.replace(**{name: raw}).validate()
+        except InputError as e:
+            raise InputError(f"[axes] {e}") from None
+        values.append(getattr(getattr(scenario, section), f.name))
+    if len(set(values)) < len(values):
+        raise InputError(f"[axes] {name}: a value repeats in {values}")
+    return Axis(name, tuple(values), f.metadata["unit"])
+
+
+def _study_options(table: dict) -> dict:
+    options = dict(STUDY_KEYS)
+    for key, value in table.items():
+        if key not in STUDY_KEYS:
+            close = difflib.get_close_matches(key, STUDY_KEYS, n=1)
+            hint = f"; did you mean '{close[0]}'?" if close else ""
+            raise InputError(f"[study] {key}: unknown key; allowed: "
+                             f"{', '.join(STUDY_KEYS)}{hint}")
+        options[key] = value
+    metrics = options["metrics"]
+    if not isinstance(metrics, list | tuple) or not metrics:
+        raise InputError(f"[study] metrics: {metrics!r} is not allowed; give a non-empty list "
+                         f"of {', '.join(METRICS)}")
+    for m in metrics:
+        if m not in METRICS:
+            close = difflib.get_close_matches(str(m), METRICS, n=1)
+            hint = f"; did you mean '{close[0]}'?" if close else ""
+            raise InputError(f"[study] metrics: {m!r} is not one of {', '.join(METRICS)}{hint}")
+    chunk = options["chunk"]
+    if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
+        raise InputError(f"[study] chunk: {chunk!r} is not allowed; it must be an integer >= 1")
+    if not isinstance(options["common_roads"], bool):
+        raise InputError(f"[study] common_roads: {options['common_roads']!r} must be true or "
+                         "false")
+    options["metrics"] = tuple(m for m in METRICS if m in metrics)
+    return options
+
+
+def parse(text: str, path: str = "<study>") -> Study:
+    """The study of a TOML text (see the module docstring); one-line InputError if bad."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(f"study: {path} is not valid TOML ({e})") from None
+    axes_table = data.pop("axes", {})
+    options = _study_options(data.pop("study", {}))
+    allowed = (*params.SECTIONS, "axes", "study")
+    for section, value in data.items():
+        if section not in params.SECTIONS or not isinstance(value, dict):
+            close = difflib.get_close_matches(section, allowed, n=1)
+            hint = f"; did you mean [{close[0]}]?" if close else ""
+            raise InputError(f"[{section}]: unknown section; allowed: "
+                             f"{', '.join(allowed)}{hint}")
+    base = params.from_dict(data).validate()
+    if not isinstance(axes_table, dict):
+        raise InputError("[axes]: must be a table of section.key = values")
+    specs = _flatten_axes(axes_table)
+    axes, realisations, position = [], 0, 0
+    for name in _file_order(text, list(specs)):
+        spec = specs[name]
+        if name == REALISATIONS:
+            if isinstance(spec, bool) or not isinstance(spec, int) or spec < 1:
+                raise InputError(f"[axes] {REALISATIONS}: {spec!r} is not allowed; it must be "
+                                 "an integer >= 1 (the number of road realisations)")
+            realisations, position = spec, len(axes)
+            continue
+        axes.append(_axis(base, name, spec))
+    if realisations and any(a.name == SEED for a in axes):
+        raise InputError(f"[axes] {SEED}: not allowed with {REALISATIONS}, which draws "
+                         "each case's seed (set the entropy as [road] seed)")
+    return Study(str(path), text, base, tuple(axes), realisations, position,
+                 options["metrics"], options["chunk"], options["common_roads"])
+
+
+def load(path) -> Study:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise InputError(f"study: {path} does not exist") from None
+    except IsADirectoryError:
+        raise InputError(f"study: {path} is a folder, not a study file") from None
+    return parse(text, str(path))
