@@ -43,6 +43,7 @@ equations: $(DEV_STAMP)
 
 bench: $(DEV_STAMP)
 	$(BIN)/python bench/bench.py
+	$(BIN)/python bench/bench_sweep.py
 
 figures: $(DEV_STAMP)
 	$(BIN)/vbi reproduce

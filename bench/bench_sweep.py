@@ -18,7 +18,7 @@ in crossings per second, best (and median) of interleaved repeats, all in this r
 4. scipy.integrate.solve_ivp per case (RK45, rtol 1e-6, atol 1e-9) on the generated
    kernel's right-hand side (the same equations and road table; a fresh array per call),
    piecewise between the entry and exit instants, states at the same grid, metrics as
-   in 3; a few cases only.
+   in 3; a few cases, one after the other (best and median of their times).
 """
 
 from __future__ import annotations
@@ -135,7 +135,7 @@ def main() -> int:
     parser.add_argument("--cases", type=int, default=64, help="cases per batch")
     parser.add_argument("--repeats", type=int, default=9)
     parser.add_argument("--loop-cases", type=int, default=16)
-    parser.add_argument("--ivp-cases", type=int, default=2)
+    parser.add_argument("--ivp-cases", type=int, default=3)
     args = parser.parse_args()
     cores = len(os.sched_getaffinity(0))
     load = os.getloadavg()
@@ -182,9 +182,12 @@ def main() -> int:
     t = {"pack": statistics.median(timings["pack"])}
 
     # solve_ivp per case, and the check that it agrees with the batched kernel
-    start = time.perf_counter()
-    ivp = [solve_ivp_case(s) for s in cases[:args.ivp_cases]]
-    rate["ivp"] = args.ivp_cases / (time.perf_counter() - start)
+    ivp, ivp_times = [], []
+    for s in cases[:args.ivp_cases]:
+        start = time.perf_counter()
+        ivp.append(solve_ivp_case(s))
+        ivp_times.append(time.perf_counter() - start)
+    rate["ivp"], typical["ivp"] = 1 / min(ivp_times), 1 / statistics.median(ivp_times)
     table = batch.run(crossings[:args.ivp_cases])
     worst = max(abs(m["passenger seat: peak |a|"] / table["y_s2_ddot_peak [m/s^2]"][i] - 1)
                 for i, (m, _) in enumerate(ivp))
@@ -206,8 +209,9 @@ def main() -> int:
         f"({typical['k2'] / typical['loop']:.1f})", ">= 5", rate["k2"] / rate["loop"] >= 5)
     row("  sweep pipeline (2 threads) / Python loop", f"{rate['pipeline'] / rate['loop']:.1f} "
         f"({typical['pipeline'] / typical['loop']:.1f})")
-    row(f"solve_ivp RK45 per case [crossings/s] ({ivp[0][1]} rhs calls)", f"{rate['ivp']:.3f}")
-    row("  batched kernel (2 threads) / solve_ivp", f"{rate['k2'] / rate['ivp']:.0f}")
+    row(f"solve_ivp RK45 per case [crossings/s] ({ivp[0][1]} rhs calls)", both("ivp"))
+    row("  batched kernel (2 threads) / solve_ivp", f"{rate['k2'] / rate['ivp']:.0f} "
+        f"({typical['k2'] / typical['ivp']:.0f})")
     row("  solve_ivp vs batched: peak passenger-seat accel. rel. diff", f"{worst:.1e}",
         "<= 1e-3", worst <= 1e-3)
     load = os.getloadavg()

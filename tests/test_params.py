@@ -71,3 +71,11 @@ def test_unknown_key_suggests_the_closest(tmp_path):
 def test_bad_values_name_the_field_the_value_and_the_rule(override, message):
     with pytest.raises(InputError, match=message):
         params.load(None, [override])
+
+
+def test_integer_fields_keep_every_digit():
+    # seeds spawned by numpy.random.SeedSequence exceed 2^53: no detour through float
+    big = 2**64 - 1
+    assert params.load(None, [f"road.seed={big}"]).road.seed == big
+    assert params.Scenario().replace(**{"road.seed": big}).road.seed == big
+    assert params.load(None, ["bridge.modes=1e1"]).bridge.modes == 10

@@ -6,6 +6,7 @@ import socket
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -16,9 +17,10 @@ from vbi import __version__, batch, study
 from vbi.cli import main
 from vbi.generated import half_car
 from vbi.simulate import Crossing
-from vbi.sweep import Parts, provenance, run_chunk
+from vbi.sweep import Parts, provenance, run_chunk, validate
 
 VBI = [sys.executable, "-m", "vbi.cli"]
+ROOT = Path(__file__).resolve().parent.parent
 
 #: 2 x 2 x 2 x 6 = 48 cases in 16 chunks of 3
 STUDY = """\
@@ -97,19 +99,23 @@ def test_table_rows_equal_single_runs_with_units_and_provenance(reference):
     assert not Parts(out).folder.exists()
 
 
-def test_csv_output_holds_the_same_table(reference, tmp_path):
+def test_csv_output_holds_the_same_table_with_a_progress_bar(reference, tmp_path, capsys):
     path, table, _ = reference
     out = tmp_path / "results.csv"
-    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "48/48" in err and "case/s" in err  # tqdm: cases done, rate (and ETA)
     back = pd.read_csv(out, dtype={"road.seed [-]": np.uint64})
     pd.testing.assert_frame_equal(back, table, check_dtype=False, check_exact=True)
     assert json.loads((tmp_path / "results.csv.json").read_text())["n_cases"] == 48
 
 
-def test_sweep_killed_midway_resumes_to_the_uninterrupted_table(reference, tmp_path):
-    path, table, _ = reference
-    study_file = write(tmp_path, "study.toml", STUDY)
-    out = tmp_path / "results.parquet"
+def test_sweep_killed_midway_resumes_to_the_uninterrupted_table(tmp_path):
+    # 240 cases in 40 chunks: a second or more of work, so the kill lands midway
+    text = STUDY.replace("road.realisations = 6", "road.realisations = 30").replace(
+        "chunk = 3", "chunk = 6")
+    study_file = write(tmp_path, "study.toml", text)
+    out, whole = tmp_path / "results.parquet", tmp_path / "whole.parquet"
     parts = Parts(out)
     sweep = subprocess.Popen([*VBI, "sweep", str(study_file), "--out", str(out), "--quiet"],
                              stderr=subprocess.PIPE)
@@ -120,11 +126,13 @@ def test_sweep_killed_midway_resumes_to_the_uninterrupted_table(reference, tmp_p
     sweep.wait()
     assert sweep.returncode == -signal.SIGKILL
     finished = parts.done()
-    assert 0 < len(finished) < 16 and not out.exists()
+    assert 0 < len(finished) < 40 and not out.exists()
     # a plain rerun neither overwrites nor resumes silently
     assert main(["sweep", str(study_file), "--out", str(out), "--quiet"]) == 2
     assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
-    pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
+    assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
+                                  check_exact=True)
 
 
 def partial_run(folder, text=STUDY):
@@ -190,6 +198,9 @@ BAD = [
     # the step-size checks of a single run, for the combination that breaks them
     (AXES + "vehicle.speed_kmh = [72, 144]\n", "run.dt: 0.001 s is too coarse"),
     ("[study]\nmetrics = [\"comfrot\"]\n", "did you mean 'comfort'?"),
+    ("[study]\nchunk = 0\n", "[study] chunk: 0 is not allowed"),
+    (AXES + "road.seed = [1, 2]\nroad.realisations = 3\n", "[axes] road.seed: not allowed "
+                                                          "with road.realisations"),
 ]
 
 
@@ -224,3 +235,10 @@ def test_batch_columns_follow_the_study_metrics():
     assert batch.metric_columns(kernel, ("tyres",)) == ["tyre_force_1_min [N]",
                                                         "tyre_force_2_min [N]", "lift_off [-]"]
     assert "daf [-]" in batch.metric_columns(kernel, ("deflection",))
+
+
+def test_example_studies_are_valid_and_the_readme_one_has_10000_crossings():
+    big = study.load(ROOT / "examples" / "study.toml")
+    assert big.n_cases == 10_000 and big.base.run.dt == 1e-3
+    assert validate(big, threads=2) == 100  # every step-size check of a single run
+    assert study.load(ROOT / "examples" / "small_study.toml").n_cases == 24

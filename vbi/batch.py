@@ -153,8 +153,10 @@ def integrate(kernel, arguments) -> np.ndarray:
     bad = np.flatnonzero(failed >= 0)
     if bad.size:
         i = int(bad[0])
-        raise SimulationError(f"case {i} of the chunk: the state became non-finite at step "
-                              f"{failed[i]}; nothing was written for its chunk")
+        error = SimulationError(f"case {i} of the chunk: the state became non-finite at step "
+                                f"{failed[i]}; nothing was written for its chunk")
+        error.case = i  # its index in the chunk
+        raise error
     return metrics
 
 
@@ -170,7 +172,11 @@ def run(crossings, groups=tuple(METRIC_GROUPS)) -> dict[str, np.ndarray]:
     values = np.empty((len(crossings), len(names)))
     for indices in by_kernel.values():
         group = [crossings[i] for i in indices]
-        values[indices] = integrate(group[0].kernel, pack(group))
+        try:
+            values[indices] = integrate(group[0].kernel, pack(group))
+        except SimulationError as e:
+            e.case = indices[e.case]  # its index among `crossings`
+            raise
     table = {_column(n, _weightings(kernel)): values[:, j] for j, n in enumerate(names)}
     table[DAF] = (table["midspan_deflection_peak [m]"]
                   / table["midspan_deflection_static_peak [m]"])

@@ -63,6 +63,7 @@ def build_parser() -> Parser:
 def run_simulate(args) -> int:
     from .plot import plot_accelerations
     from .result import check_output_path
+    from .road import describe as describe_road
     from .simulate import Crossing
     from .summary import comfort_rows, format_table
 
@@ -77,10 +78,9 @@ def run_simulate(args) -> int:
     elapsed = time.perf_counter() - start
     comfort = comfort_rows(result)  # refuses a too coarse run.dt before anything is printed
     b, v, r = scenario.bridge, scenario.vehicle, scenario.road
-    road = "smooth" if r.class_ == "smooth" and not r.harmonics_csv else (
-        r.harmonics_csv or f"class {r.class_}, seed {r.seed}, {r.N} harmonics")
+    road = describe_road(r)
     print(f"half car at {v.speed_kmh:g} km/h over L = {b.L:g} m, EI = {b.EI:.4g} N m^2, "
-          f"{b.modes} modes; road {road}")
+          f"{b.modes} modes\nroad: {road}")
     print(f"{len(crossing.time) - 1} RK4 steps of <= {scenario.run.dt:g} s to t = "
           f"{crossing.t_end:.4g} s in {elapsed:.2f} s\n")
     print(format_table(result, comfort))

@@ -175,10 +175,7 @@ def _convert(dotted, f, value):
     kind = f.type if isinstance(f.type, str) else f.type.__name__
     try:
         if kind == "int":
-            number = float(value) if isinstance(value, str) else value
-            if isinstance(number, bool) or float(number) != int(number):
-                raise ValueError
-            return int(number)
+            return _integer(value)
         if kind == "float":
             if isinstance(value, bool):
                 raise ValueError
@@ -187,6 +184,21 @@ def _convert(dotted, f, value):
     except (TypeError, ValueError, OverflowError):
         expected = {"int": "an integer", "float": "a number"}.get(kind, "text")
         raise InputError(f"{dotted}: {value!r} is not allowed; it must be {expected}") from None
+
+
+def _integer(value) -> int:
+    """An int from an int, an integral float or text such as "7" or "1e3" (exact for
+    integers of any size); ValueError otherwise."""
+    if isinstance(value, bool):
+        raise ValueError
+    if isinstance(value, str):
+        try:
+            return int(value)
+        except ValueError:
+            value = float(value)
+    if value != int(value):
+        raise ValueError
+    return int(value)
 
 
 def _check(section, f, value) -> None:

@@ -42,6 +42,9 @@ def stable_step(eigenvalues) -> float:
     return float(lo.min())
 
 
+_EIGENVALUES: dict = {}
+
+
 class Crossing:
     """A scenario made ready for its kernel: parameters, road table, time grid."""
 
@@ -107,10 +110,20 @@ class Crossing:
             out.append((t, A))
         return out
 
+    def eigenvalues(self) -> np.ndarray:
+        """Eigenvalues of A(t) at the middle of each segment (1/s), cached by parameters
+        and time line: the realisations of a study share them (the road is not in A)."""
+        key = (self.kernel.__name__, self.params.tobytes(), tuple(self.nodes), self.n_modes)
+        if key not in _EIGENVALUES:
+            if len(_EIGENVALUES) >= 1024:
+                _EIGENVALUES.clear()
+            _EIGENVALUES[key] = np.concatenate([np.linalg.eigvals(A) for _, A in
+                                                self.system_matrices()])
+        return _EIGENVALUES[key]
+
     def _check_stability(self):
         dt = self.scenario.run.dt
-        eigenvalues = np.concatenate([np.linalg.eigvals(A) for _, A in
-                                      self.system_matrices()])
+        eigenvalues = self.eigenvalues()
         if rk4_amplification(eigenvalues * dt).max() <= 1 + 1e-12:
             return
         limit = stable_step(eigenvalues)

@@ -131,14 +131,14 @@ class Study:
             overrides[SEED] = seed
         return {c: row[c] for c in self.columns()}, self.base.replace(**overrides)
 
-    def configurations(self) -> list[Scenario]:
-        """One scenario per combination of the axes other than the road's phases (seed,
-        realisations): every check of a single run (validation, RK4 stability, road
-        resolution) depends on nothing else, so these cover every case's checks."""
-        axes = [a for a in self.axes if a.name != SEED]
-        combos = itertools.product(*(a.values for a in axes))
-        return [self.base.replace(**dict(zip([a.name for a in axes], values, strict=True)))
-                for values in combos]
+    def configurations(self) -> list[tuple[dict, Scenario]]:
+        """({axis: value}, scenario) per combination of the axes other than the road's
+        phases (seed, realisations): every check of a single run (validation, RK4
+        stability, road resolution) depends on nothing else, so these cover every case."""
+        names = [a.name for a in self.axes if a.name != SEED]
+        combos = itertools.product(*(a.values for a in self.axes if a.name != SEED))
+        return [(values, self.base.replace(**values))
+                for values in (dict(zip(names, combo, strict=True)) for combo in combos)]
 
 
 def known_parameters() -> list[str]:
@@ -293,6 +293,10 @@ def parse(text: str, path: str = "<study>") -> Study:
             realisations, position = spec, len(axes)
             continue
         axes.append(_axis(base, name, spec))
+    if realisations and (base.road.harmonics_csv
+                         or any(a.name == "road.harmonics_csv" for a in axes)):
+        raise InputError(f"[axes] {REALISATIONS}: not allowed with road.harmonics_csv, whose "
+                         "road has no random phases to draw")
     if realisations and any(a.name == SEED for a in axes):
         raise InputError(f"[axes] {SEED}: not allowed with {REALISATIONS}, which draws "
                          "each case's seed (set the entropy as [road] seed)")

@@ -4,14 +4,14 @@ The study (vbi.study) is cut into chunks of `[study] chunk` consecutive cases; a
 is one call of the batched kernel (vbi.batch), here or as one task on a Dask cluster
 (`--scheduler tcp://HOST:PORT`, or `--workers N` for a LocalCluster on 127.0.0.1).
 Each finished chunk is written at once, atomically, as a Parquet part file in
-`<out>.parts/`, next to a manifest naming the study file's sha256, the package version
-and the generated kernels' hashes. A sweep killed at any moment loses at most the
-chunks in flight; `--resume` runs the missing chunks of the same study with the same
-kernels, and the final table (a row per case: every axis value, then the metrics,
-column names with units) is assembled from the parts and renamed into place, with a
-sidecar `<out>.json` (and Parquet metadata "vbi") holding the study file, the version
-and the kernel hashes. Results depend on the case alone (seeds by case index), never on
-chunking, order or the number of workers.
+`<out>.parts/`, next to a manifest naming the study file's sha256, the package version,
+the sha256 of the vbi sources and the generated kernels' hashes. A sweep killed at any
+moment loses at most the chunks in flight; `--resume` runs the missing chunks of the
+same study with the same code. The final table (a row per case: every axis value, then
+the metrics, column names with units) is assembled from the parts and renamed into
+place, with a sidecar `<out>.json` (and Parquet metadata "vbi") holding the study file,
+the version and the hashes. Results depend on the case alone (seeds by case index),
+never on chunking, order or the number of workers.
 
 This module imports the numerical stack (vbi.batch, pandas, pyarrow, tqdm, dask) only
 when a sweep runs, so `vbi --help` and `vbi simulate` stay quick.
@@ -74,12 +74,26 @@ def _dtype(study, column: str):
     return {float: np.float64, int: np.int64}.get(type(axis.values[0]), object)
 
 
+def _described(values: dict, error: InputError) -> InputError:
+    """The error of a single run, prefixed with the axis values of the case that made it."""
+    where = ", ".join(f"{k} = {v!r}" for k, v in values.items() if k != "case [-]")
+    return InputError(f"[axes] {where}: {error}" if where else str(error))
+
+
 def prepare_chunk(study, chunk: int, threads: int):
     """(rows of axis values, Crossings) of one chunk's cases, each validated as a single run."""
     from . import batch
 
     rows, scenarios = zip(*(study.case(i) for i in study.chunk_cases(chunk)), strict=True)
-    return rows, batch.prepare(list(scenarios), threads)
+    try:
+        return rows, batch.prepare(list(scenarios), threads)
+    except InputError:  # name the first case that fails
+        for row, scenario in zip(rows, scenarios, strict=True):
+            try:
+                batch.prepare([scenario])
+            except InputError as e:
+                raise _described({c.split(" [")[0]: v for c, v in row.items()}, e) from None
+        raise
 
 
 def integrate_chunk(study, prepared):
@@ -92,7 +106,13 @@ def integrate_chunk(study, prepared):
     rows, crossings = prepared
     columns = {c: np.array([r[c] for r in rows], dtype=_dtype(study, c))
                for c in study.columns()}
-    columns.update(batch.run(crossings, study.metrics))
+    try:
+        columns.update(batch.run(crossings, study.metrics))
+    except SimulationError as e:
+        row = rows[getattr(e, "case", 0)]
+        where = ", ".join(f"{c.split(' [')[0]} = {v!r}" for c, v in row.items())
+        raise SimulationError(f"{where}: the state became non-finite ({e}); the parts "
+                              "written so far are kept") from None
     used = dict(kernels={c.kernel.__name__: c.kernel.INPUT_HASH for c in crossings},
                 vbi_sources_sha256=SOURCES_SHA256)
     return pd.DataFrame(columns), used
@@ -115,7 +135,16 @@ def validate(study, threads: int) -> int:
 
     configurations = study.configurations()
     for start in range(0, len(configurations), study.chunk):
-        batch.prepare(configurations[start:start + study.chunk], threads)
+        group = configurations[start:start + study.chunk]
+        try:
+            batch.prepare([scenario for _, scenario in group], threads)
+        except InputError:  # name the first configuration that fails
+            for values, scenario in group:
+                try:
+                    batch.prepare([scenario])
+                except InputError as e:
+                    raise _described(values, e) from None
+            raise
     return len(configurations)
 
 
@@ -262,8 +291,9 @@ def configure(subparsers) -> None:
         COMMAND, help="run a parametric study (many crossings) into one table",
         description="Run every case of a study file (a base scenario plus axes) with the "
                     "batched kernel and write one row per case: axis values and metrics "
-                    "(peak and RMS accelerations, ISO 2631-1 a_w and VDV of the seats, peak "
-                    "midspan deflection and its DAF, minimum tyre forces and lift-off).",
+                    "(peak and RMS accelerations, ISO 2631-1 a_w and VDV of the seats and body, "
+                    "peak midspan deflection and its DAF, minimum tyre forces and lift-off). "
+                    "Ctrl-C or a kill loses at most the chunks in flight: rerun with --resume.",
         epilog=study_module.__doc__.split("\n\n", 1)[1],
         formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", type=Path, help="study TOML file")
@@ -324,6 +354,10 @@ def run(args) -> int:
     try:
         todo = _prepare(args, study, parts, meta)
         _execute(args, study, parts, meta, todo, client)
+    except KeyboardInterrupt:
+        sys.stderr.write(f"vbi: interrupted; {len(parts.done())} of {study.n_chunks} chunks "
+                         f"are in {parts.folder}: continue with --resume\n")
+        return 130
     finally:
         if client is not None:
             client.close()
@@ -350,7 +384,8 @@ def _execute(args, study, parts, meta, todo, client) -> None:
     """Run the chunks `todo` here or on the cluster, writing each part as it finishes."""
     from tqdm import tqdm
 
-    done = sum(len(study.chunk_cases(c)) for c in range(study.n_chunks) if c not in todo)
+    remaining = set(todo)
+    done = sum(len(study.chunk_cases(c)) for c in range(study.n_chunks) if c not in remaining)
     bar = tqdm(total=study.n_cases, initial=done, unit="case", desc=Path(study.path).stem,
                file=sys.stderr, disable=args.quiet, smoothing=0.05, dynamic_ncols=True)
 
