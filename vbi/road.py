@@ -443,9 +443,12 @@ def profile_on_grid(harmonics: Harmonics, x0: float, dx: float, count: int):
     size = round(period)
     if abs(period - size) <= 1e-9 * period and 1 <= size <= 4 * max(count, len(n)):
         folded = np.zeros((2, size), complex)
-        np.add.at(folded, (slice(None), i % size), C)
+        if len(n) <= size:
+            folded[:, :len(n)] = C
+        else:
+            np.add.at(folded, (slice(None), i % size), C)
         sums = size * np.fft.ifft(folded, axis=1)
-        sums = sums[:, np.arange(count) % size]
+        sums = sums[:, :count] if count <= size else sums[:, np.arange(count) % size]
     else:
         sums = _chirp_sums(C, i * dn, dx, count)
     height, slope = (carrier * sums).real
