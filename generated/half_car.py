@@ -1,4 +1,4 @@
-# vbi-generated: sha256=7eb43d7c545a89f6ed62004bcb0817c7d3675b6a50d04004e52f00fff19737ca
+# vbi-generated: sha256=831c805a55227d453bbd8a3f511f650e8bdd9b06741c506843318a4fecb0f932
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -62,13 +62,15 @@ import numba
 import numpy
 
 # Every kernel: the numpy error model (no ZeroDivisionError checks) and fast-math flags
-# that allow reassociation and contraction but keep NaN and inf semantics, so a state
-# that becomes non-finite is still detected.
-FASTMATH = {"nsz", "arcp", "contract", "reassoc"}
+# that allow contraction (fused multiply-add) and reciprocals but keep NaN and inf
+# semantics, so a state that becomes non-finite is still detected. No reassociation:
+# a vectorised reduction would make the last bits depend on memory alignment, and a
+# case must give the same numbers in every process (vbi sweep, Dask workers).
+FASTMATH = {"nsz", "arcp", "contract"}
 
 MODEL = "half_car"
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "7eb43d7c545a89f6ed62004bcb0817c7d3675b6a50d04004e52f00fff19737ca"
+INPUT_HASH = "831c805a55227d453bbd8a3f511f650e8bdd9b06741c506843318a4fecb0f932"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=dd4dde680fb35d51d5a1ed9ce64bbec26efcf30f1965395b8df9e41b16e60adf
+# vbi-generated: sha256=cc0912dd818cc2db11081f1090aa367014c04d4459f4ba9bf765d0e3730af21f
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -62,13 +62,15 @@ import numba
 import numpy
 
 # Every kernel: the numpy error model (no ZeroDivisionError checks) and fast-math flags
-# that allow reassociation and contraction but keep NaN and inf semantics, so a state
-# that becomes non-finite is still detected.
-FASTMATH = {"nsz", "arcp", "contract", "reassoc"}
+# that allow contraction (fused multiply-add) and reciprocals but keep NaN and inf
+# semantics, so a state that becomes non-finite is still detected. No reassociation:
+# a vectorised reduction would make the last bits depend on memory alignment, and a
+# case must give the same numbers in every process (vbi sweep, Dask workers).
+FASTMATH = {"nsz", "arcp", "contract"}
 
 MODEL = "half_car"
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "dd4dde680fb35d51d5a1ed9ce64bbec26efcf30f1965395b8df9e41b16e60adf"
+INPUT_HASH = "cc0912dd818cc2db11081f1090aa367014c04d4459f4ba9bf765d0e3730af21f"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e2666b5f19e2fd78d1999525d753df01d0a9c5712971ab0f996c7f5afe88213d
+# vbi-generated: sha256=70634eb9ee12b3bdf053182aadf75e18a5e69d6bafebb6b267587b2c9852b102
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -40,13 +40,15 @@ import numba
 import numpy
 
 # Every kernel: the numpy error model (no ZeroDivisionError checks) and fast-math flags
-# that allow reassociation and contraction but keep NaN and inf semantics, so a state
-# that becomes non-finite is still detected.
-FASTMATH = {"nsz", "arcp", "contract", "reassoc"}
+# that allow contraction (fused multiply-add) and reciprocals but keep NaN and inf
+# semantics, so a state that becomes non-finite is still detected. No reassociation:
+# a vectorised reduction would make the last bits depend on memory alignment, and a
+# case must give the same numbers in every process (vbi sweep, Dask workers).
+FASTMATH = {"nsz", "arcp", "contract"}
 
 MODEL = "moving_force"
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "e2666b5f19e2fd78d1999525d753df01d0a9c5712971ab0f996c7f5afe88213d"
+INPUT_HASH = "70634eb9ee12b3bdf053182aadf75e18a5e69d6bafebb6b267587b2c9852b102"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
