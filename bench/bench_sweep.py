@@ -52,27 +52,12 @@ def scenarios(n):
     return [Scenario().replace(**{"road.seed": seed}) for seed in range(1, n + 1)]
 
 
-def static_peak(crossing, result):
-    """max |y_static(L/2)| under the static tyre forces at the axles' positions (numpy)."""
-    L, EI = crossing.scenario.bridge.L, crossing.scenario.bridge.EI
-    j = np.arange(1, crossing.n_modes + 1)
-    stiffness = EI * (j * np.pi / L) ** 4
-    mid = np.sqrt(2 / L) * np.sin(j * np.pi / 2)
-    loads = [result["tyre_force_1"][0], result["tyre_force_2"][0]]  # at rest at t = 0
-    total = 0.0
-    for load, offset in zip(loads, crossing.offsets, strict=True):
-        xi = result["x_front"] - max(crossing.offsets) + offset
-        phi = np.where((xi > 0) & (xi < L), 1.0, 0.0)[:, None] * np.sqrt(2 / L) * np.sin(
-            np.outer(xi, j) * np.pi / L)
-        total = total + load * (phi * (mid / stiffness)).sum(axis=1)
-    return np.abs(total).max()
-
-
 def user_metrics(crossing, result):
     """What a user computes per case from the histories (all of vbi sweep's metrics:
     summarize has the peaks, RMS, ISO 2631-1 a_w and VDV, deflection and tyre forces)."""
     out = summarize(result)
-    out["daf"] = np.abs(result["midspan_deflection"]).max() / static_peak(crossing, result)
+    static = np.abs(crossing.static_midspan_deflection()).max()
+    out["daf"] = np.abs(result["midspan_deflection"]).max() / static
     return out
 
 

@@ -124,6 +124,9 @@ def test_static_peak_deflection_matches_the_euler_bernoulli_influence_line():
     # 16 sine modes: the truncated series is within 1e-5 of the closed form at midspan
     assert table["midspan_deflection_static_peak [m]"][0] == pytest.approx(static.max(),
                                                                            rel=1e-4)
+    # and it is the single run's definition (numpy, on the same grid), to rounding
+    single = np.abs(crossing.static_midspan_deflection()).max()
+    assert table["midspan_deflection_static_peak [m]"][0] == pytest.approx(single, rel=1e-12)
 
 
 def test_daf_tends_to_one_for_a_slow_crossing_of_a_stiff_bridge():

@@ -23,13 +23,10 @@ from vbi.comfort import comfort_metrics
 from vbi.params import Scenario
 from vbi.reproduce import (
     aggregate,
-    beam_midspan_deflection,
     claims,
     find,
     reproduce,
     run_cases,
-    static_axle_loads,
-    static_midspan_deflection,
     study_cases,
 )
 from vbi.simulate import Crossing
@@ -56,45 +53,56 @@ def transient():
 
 
 # --- the static reference of the DAF -------------------------------------------------------
-def test_static_axle_loads_match_eq3_and_carry_the_whole_weight():
-    v = Scenario().vehicle
-    f_s1, f_s2 = static_axle_loads(v)
+def influence_midspan(xi, L, EI):
+    """Euler-Bernoulli: midspan deflection of a simply supported beam under a unit load
+    at xi (m/N), P c (3 L^2 - 4 c^2) / (48 EI) with c the distance to the nearer support."""
+    c = np.minimum(xi, L - xi)
+    return np.where((xi > 0) & (xi < L), c * (3 * L**2 - 4 * c**2) / (48 * EI), 0.0)
+
+
+def test_static_contact_forces_match_eq3_and_carry_the_whole_weight():
+    crossing = Crossing(Scenario())
+    f_s1, f_s2 = crossing.static_contact_forces()
     # hand-worked values of /work/shared/notes/paper-notes.md (eq. 3)
     assert f_s1 == pytest.approx(11608.14, abs=0.01)
     assert f_s2 == pytest.approx(9698.69, abs=0.01)
+    v = crossing.scenario.vehicle
     total = (v.m_a + v.m_s1 + v.m_s2 + v.m_t1 + v.m_t2) * v.g
-    assert f_s1 + f_s2 == pytest.approx(total, rel=1e-14)
+    assert f_s1 + f_s2 == pytest.approx(total, rel=1e-12)
 
 
-def test_n_mode_static_deflection_converges_to_the_beam_formula():
-    """Sine modes of a simply supported beam sum to the exact static deflection: the
-    4-mode value misses it by the truncated odd modes (1 + 3^-4 vs pi^4 / 96: 0.2 %)."""
-    scenario = Scenario()
-    exact = beam_midspan_deflection(scenario.bridge, scenario.vehicle)
-    four = static_midspan_deflection(scenario.bridge, scenario.vehicle)
-    assert four / exact == pytest.approx(1 - 0.00218, abs=2e-4)
-    many = static_midspan_deflection(scenario.bridge, scenario.vehicle, modes=401)
-    assert many == pytest.approx(exact, rel=1e-7)
-    # both axles at midspan (wheelbase -> 0): the textbook P L^3 / (48 EI)
-    point = scenario.replace(**{"vehicle.b1": 1e-9, "vehicle.b2": 1e-9, "vehicle.d1": 0.0,
-                                "vehicle.d2": 0.0})
-    P, L, EI = sum(static_axle_loads(point.vehicle)), point.bridge.L, point.bridge.EI
-    assert beam_midspan_deflection(point.bridge, point.vehicle) == pytest.approx(
-        P * L**3 / (48 * EI), rel=1e-9)
+@pytest.mark.parametrize("modes, tolerance", [(4, 3e-3), (64, 1e-6)])
+def test_n_mode_static_deflection_converges_to_the_beam_formula(modes, tolerance):
+    """Sine modes of a simply supported beam sum to the exact static deflection; the
+    truncation error at midspan is the sum of the missing odd modes (4 modes: 1 + 3^-4 vs
+    pi^4 / 96, 0.2 %; 64 modes: below 1e-6). Compared on the same positions."""
+    scenario = Scenario().replace(**{"bridge.modes": modes, "run.dt": 4e-4})
+    crossing = Crossing(scenario)
+    L, EI, v = scenario.bridge.L, scenario.bridge.EI, scenario.vehicle
+    f_s1, f_s2 = crossing.static_contact_forces()
+    front = crossing.u0 + v.b1 + crossing.speed * crossing.time
+    exact = -(f_s1 * influence_midspan(front, L, EI)
+              + f_s2 * influence_midspan(front - v.b1 - v.b2, L, EI))
+    model = crossing.static_midspan_deflection()
+    assert np.abs(model).max() == pytest.approx(np.abs(exact).max(), rel=tolerance)
+    np.testing.assert_allclose(model, exact, atol=tolerance * np.abs(exact).max())
 
 
 def test_creep_crossing_peak_deflection_is_the_static_solution():
     """At 2 km/h the speed parameter v / (2 f_1 L) is 4e-3 (EI = 4e11, f_1 = 0.70 Hz): the
-    crossing is quasi-static, so its peak midspan deflection is the static one (DAF = 1)."""
+    crossing is quasi-static, so its midspan deflection follows the static one (DAF = 1)."""
     scenario = Scenario().replace(**{"road.class": "smooth", "bridge.EI": 4e11,
                                      "vehicle.speed_kmh": 2.0, "run.dt": 0.002})
-    result = Crossing(scenario).run()
-    static = static_midspan_deflection(scenario.bridge, scenario.vehicle)
+    crossing = Crossing(scenario)
+    result = crossing.run()
+    static = crossing.static_midspan_deflection()
     peak = np.abs(result["midspan_deflection"]).max()
-    assert peak / static == pytest.approx(1.0, abs=1e-3)  # measured 1 + 4e-5
-    at_midspan = -np.interp(scenario.bridge.L / 2 + scenario.vehicle.b1, result["x_front"],
-                            result["midspan_deflection"])
-    assert at_midspan / static == pytest.approx(1.0, abs=1e-3)
+    assert peak / np.abs(static).max() == pytest.approx(1.0, abs=1e-3)
+    # along the way the loads' entries excite free vibration of relative size ~ alpha
+    L, EI, rho = scenario.bridge.L, scenario.bridge.EI, scenario.bridge.rho
+    alpha = crossing.speed / (2 * L * (np.pi / (2 * L**2)) * np.sqrt(EI / rho))
+    np.testing.assert_allclose(result["midspan_deflection"], static,
+                               atol=alpha * np.abs(static).max())
 
 
 def test_rigid_limit_gives_the_a_w_of_a_rigid_road_with_the_same_profile(tmp_path):

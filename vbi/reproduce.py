@@ -9,10 +9,10 @@ realisations of the ISO 8608 profile (road.seed = 0 ... n - 1); the same seeds s
 every class and EI, so classes differ only by the amplitude sqrt(G_d(n0)) of the same
 profile (common random numbers: differences between cases are paired).
 
-Dynamic amplification: DAF = peak |y(L/2, t)| / y_static, with y_static the n-mode
-static midspan deflection under the static axle loads f_s1, f_s2 (eq. 3) with the
-vehicle's centre of mass at midspan (static_midspan_deflection; the exact static
-solution of the model, within 0.2 % of the Euler-Bernoulli beam formula at 4 modes).
+Dynamic amplification: DAF = peak |y(L/2, t)| / peak |y_static(L/2, t)|, with y_static
+the n-mode static midspan deflection under the static axle loads f_s1, f_s2 (eq. 3) at
+the axles' positions (Crossing.static_midspan_deflection, the definition vbi sweep uses;
+within 0.2 % of the Euler-Bernoulli beam at 4 modes).
 """
 
 from __future__ import annotations
@@ -66,44 +66,6 @@ TYRE_QUANTITIES = tuple(q for q in SEAT_QUANTITIES if q[0] not in ("a_w", "vdv")
 BRIDGE_QUANTITIES = (("deflection", "peak |midspan deflection|", "m"), ("daf", "DAF", "-"))
 
 
-# --- static solution (DAF denominator) -------------------------------------------------
-def static_axle_loads(vehicle) -> tuple[float, float]:
-    """Static axle loads (f_s1, f_s2) in N, paper eq. (3) (passenger seat at -d2)."""
-    v, wheelbase = vehicle, vehicle.b1 + vehicle.b2
-    f_s1 = (v.m_t1 + v.m_a * v.b2 / wheelbase + v.m_s1 * (v.b2 + v.d1) / wheelbase
-            + v.m_s2 * (v.b2 - v.d2) / wheelbase) * v.g
-    f_s2 = (v.m_t2 + v.m_a * v.b1 / wheelbase + v.m_s1 * (v.b1 - v.d1) / wheelbase
-            + v.m_s2 * (v.b1 + v.d2) / wheelbase) * v.g
-    return f_s1, f_s2
-
-
-def _axle_positions(bridge, vehicle) -> tuple[float, float]:
-    """Axle positions (m) with the vehicle's centre of mass at midspan."""
-    return bridge.L / 2 + vehicle.b1, bridge.L / 2 - vehicle.b2
-
-
-def static_midspan_deflection(bridge, vehicle, modes: int | None = None) -> float:
-    """Static midspan deflection (m, downward positive) of the n-mode model under f_s1, f_s2
-    with the centre of mass at midspan: sum_i phi_i(L/2) sum_k f_sk phi_i(xi_k) / Pi_i,
-    phi_i = sqrt(2/L) sin(i pi x / L), Pi_i = EI (i pi / L)^4 (eq. 2)."""
-    L, n = bridge.L, modes or bridge.modes
-    i = np.arange(1, n + 1)
-    phi = lambda x: np.sqrt(2 / L) * np.sin(i * np.pi * x / L)  # noqa: E731
-    load = sum(f * phi(x) for f, x in zip(static_axle_loads(vehicle),
-                                          _axle_positions(bridge, vehicle), strict=True))
-    return float(np.sum(phi(L / 2) * load / (bridge.EI * (i * np.pi / L) ** 4)))
-
-
-def beam_midspan_deflection(bridge, vehicle) -> float:
-    """The same from Euler-Bernoulli beam theory (all modes): a point load P at distance c
-    from the nearer support deflects midspan by P c (3 L^2 - 4 c^2) / (48 EI), m."""
-    L, total = bridge.L, 0.0
-    for f, x in zip(static_axle_loads(vehicle), _axle_positions(bridge, vehicle), strict=True):
-        c = min(x, L - x)
-        total += f * c * (3 * L**2 - 4 * c**2) / (48 * bridge.EI)
-    return total
-
-
 # --- one crossing -------------------------------------------------------------------------
 def crossing_metrics(case: Case) -> dict:
     """Scalars of one crossing over the bridge (front axle at x >= 0; the whole record when
@@ -113,7 +75,8 @@ def crossing_metrics(case: Case) -> dict:
     growth ln(rms 2nd half / rms 1st half) and whether the peak |a| comes after midspan
     (1 or 0); the peak |midspan deflection| (m) and the DAF."""
     scenario = case.scenario()
-    result = Crossing(scenario).run()
+    crossing = Crossing(scenario)
+    result = crossing.run()
     fs = sampling_rate(result)
     on = result["x_front"] > -1e-6  # the bridge and beyond (x_front[0] = 0 up to round-off)
     centre = result["x_front"][on] - scenario.vehicle.b1
@@ -132,8 +95,8 @@ def crossing_metrics(case: Case) -> dict:
         out.update({f"{label}|{key}": value for key, value in m.items()})
     deflection = float(np.abs(result["midspan_deflection"][on]).max())
     out["bridge|deflection"] = deflection
-    out["bridge|daf"] = deflection / static_midspan_deflection(scenario.bridge,
-                                                               scenario.vehicle)
+    static = np.abs(crossing.static_midspan_deflection()[on]).max()
+    out["bridge|daf"] = deflection / static
     return out
 
 

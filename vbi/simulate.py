@@ -133,6 +133,32 @@ class Crossing:
             f"natural frequency ({fastest:.4g} Hz with bridge.modes = {self.n_modes}); "
             f"allowed: dt <= {limit:.3g} s")
 
+    def static_contact_forces(self) -> np.ndarray:
+        """Contact forces of the vehicle at rest on a rigid, smooth road, N: the static axle
+        loads f_s1, f_s2 of eq. (3) for the half car (a model's first N_CONTACTS outputs
+        are its contact forces)."""
+        kernel, n = self.kernel, 2 * (self.kernel.N_VEHICLE + self.n_modes)
+        out = np.empty(len(kernel.OUTPUT_NAMES))
+        smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
+        kernel.outputs(0.0, np.zeros(n), self.params, smooth, np.zeros(kernel.N_CONTACTS), out)
+        return out[:kernel.N_CONTACTS]
+
+    def static_midspan_deflection(self) -> np.ndarray:
+        """y_static(L/2, t) on the step grid, m (negative downward): the n-mode static
+        deflection under the static contact forces at the contacts' positions,
+        -sum_j phi_j(L/2) sum_k F_k phi_j(xi_k) / Pi_j with Pi_j = EI (j pi / L)^4. Its
+        largest magnitude is the denominator of the dynamic amplification factor."""
+        L, EI = self.scenario.bridge.L, self.scenario.bridge.EI
+        j = np.arange(1, self.n_modes + 1)
+        midspan = np.sqrt(2 / L) * np.sin(j * np.pi / 2) / (EI * (j * np.pi / L) ** 4)
+        u = self.u0 + self.speed * self.time + 0.5 * self.accel * self.time**2
+        deflection = np.zeros(self.time.size)
+        for force, offset in zip(self.static_contact_forces(), self.offsets, strict=True):
+            xi = u + offset
+            shapes = np.sqrt(2 / L) * np.sin(np.outer(xi, j) * np.pi / L)
+            deflection -= force * np.where((xi > 0) & (xi < L), shapes @ midspan, 0.0)
+        return deflection
+
     def initial_state(self) -> np.ndarray:
         """Static equilibrium on the road at t = 0: vehicle accelerations vanish with all
         velocities zero and the bridge at rest."""
