@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import logging
+import os
 import sys
 import time
 from pathlib import Path
@@ -48,6 +50,8 @@ def build_parser() -> Parser:
         epilog="parameters (section.key = default [unit]: meaning):\n" + params.describe())
     add_scenario_arguments(sim)
     sim.add_argument("--out", type=Path, help="write the histories to a .npz or .csv file")
+    sim.add_argument("-v", "--verbose", action="store_true",
+                     help="log kernel compilation (or numba cache loads) and timings")
     sim.add_argument("--plot", type=Path,
                      help="write the acceleration histories (like the paper's Fig. 2) to a "
                           ".png, .pdf or .svg file")
@@ -67,6 +71,8 @@ def run_simulate(args) -> int:
     from .simulate import Crossing
     from .summary import comfort_rows, format_table
 
+    if args.verbose:
+        logging.basicConfig(level=logging.INFO, format="vbi: %(message)s")
     scenario = params.load(args.config, args.overrides)
     if args.out:
         check_output_path(args.out, (".npz", ".csv"))
@@ -116,6 +122,9 @@ def main(argv=None) -> int:
     except (InputError, SimulationError) as e:
         sys.stderr.write(f"vbi: error: {e}\n")
         return 2
+    except BrokenPipeError:  # the reader went away (`vbi simulate | head`): stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
 
 
 if __name__ == "__main__":

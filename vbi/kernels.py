@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import importlib
+import logging
+import time
 from types import ModuleType
 
 import numpy as np
@@ -10,6 +12,21 @@ import numpy as np
 from .params import Scenario
 
 MODELS = ("half_car", "moving_force")
+
+log = logging.getLogger("vbi")
+
+
+def call_logged(kernel: ModuleType, name: str, *args):
+    """kernel.name(*args); the first call of each kernel function in a process is logged
+    with its time and whether Numba compiled it or loaded it from its cache."""
+    function = getattr(kernel, name)
+    if function.signatures:
+        return function(*args)
+    start = time.perf_counter()
+    value = function(*args)
+    how = "compiled" if function.stats.cache_misses else "loaded from numba's cache"
+    log.info("%s.%s %s in %.2f s", kernel.MODEL, name, how, time.perf_counter() - start)
+    return value
 
 
 def load(model: str = "half_car", surface_velocity: str = "total") -> ModuleType:
@@ -44,7 +61,7 @@ def system_matrix(kernel: ModuleType, t: float, params, road, flags, n_modes: in
     the right-hand side is affine in the state)."""
     size = 2 * (kernel.N_VEHICLE + n_modes)
     f = np.empty(size)
-    kernel.rhs(t, np.zeros(size), params, road, flags, f)
+    call_logged(kernel, "rhs", t, np.zeros(size), params, road, flags, f)
     A = np.empty((size, size))
     unit, column = np.zeros(size), np.empty(size)
     for j in range(size):

@@ -15,7 +15,7 @@ import numpy as np
 from . import motion
 from . import road as road_module
 from .errors import InputError, SimulationError
-from .kernels import load, parameter_array, scenario_values, system_matrix
+from .kernels import call_logged, load, parameter_array, scenario_values, system_matrix
 from .params import Scenario
 from .result import Result
 
@@ -180,8 +180,8 @@ class Crossing:
         states = np.zeros((time.size, n))
         accelerations = np.zeros((time.size, n // 2))
         outputs = np.zeros((time.size, len(kernel.OUTPUT_NAMES)))
-        failed = kernel.rk4(time, state0, self.params, self.road, states, accelerations,
-                            outputs)
+        failed = call_logged(kernel, "rk4", time, state0, self.params, self.road, states,
+                             accelerations, outputs)
         if failed >= 0:
             raise SimulationError(f"the state became non-finite at step {failed} "
                                   f"(t = {time[failed]:.6g} s); nothing was written")
