@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 from .errors import InputError
+from .road import check_band
 
 
 def _f(default, unit: str, doc: str, check: str = "positive", choices=None):
@@ -129,6 +130,7 @@ class Scenario:
         for section in SECTIONS:
             for f in fields(getattr(self, section)):
                 _check(section, f, getattr(getattr(self, section), f.name))
+        check_band(self.road.n_min, self.road.n_max, self.road.N)  # fields that must agree
         return self
 
     def to_dict(self) -> dict:
