@@ -1,4 +1,4 @@
-# vbi-generated: sha256=cc0912dd818cc2db11081f1090aa367014c04d4459f4ba9bf765d0e3730af21f
+# vbi-generated: sha256=a3a67b4a84da26a0e6105806cc2dcd8f1585eabb60d5638bd8f9295d1bef4c01
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -70,7 +70,7 @@ FASTMATH = {"nsz", "arcp", "contract"}
 
 MODEL = "half_car"
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "cc0912dd818cc2db11081f1090aa367014c04d4459f4ba9bf765d0e3730af21f"
+INPUT_HASH = "a3a67b4a84da26a0e6105806cc2dcd8f1585eabb60d5638bd8f9295d1bef4c01"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -196,8 +196,8 @@ def contact_shapes(t, params, phi, dphi):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
-def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
-    """dX/dt into dxdt and, if out has room, OUTPUT_NAMES into out (one code path).
+def _evaluate(t, x, params, road, flags, dxdt, out, row, phi, dphi):
+    """dX/dt into dxdt and, if row >= 0, OUTPUT_NAMES into out[row] (one code path).
 
     phi, dphi: the mode shapes at the contacts at time t, from contact_shapes."""
     n_modes = phi.shape[1]
@@ -320,20 +320,20 @@ def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
         phi_2 = phi[1, j]
         dphi_2 = dphi[1, j]
         dxdt[nq + N_VEHICLE + j] = -numpy.pi**4*EI*mode**4*q_i*term_23/L**4 - c*q_i_dot*term_23 + contact_load_1*phi_1 + contact_load_2*phi_2
-    if out.shape[0] == 0:
+    if row < 0:
         return
     # outputs (58 operations)
     out_term_0 = d1*m_s1
     out_term_1 = d2*m_s2
     out_term_2 = g/(b1 + b2)
-    out[0] = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_2*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_0 - out_term_1)
-    out[1] = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_0 + out_term_1)
+    out[row, 0] = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_2*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_0 - out_term_1)
+    out[row, 1] = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_0 + out_term_1)
     # y(L/2, t): phi_j(L/2) = sqrt(2/L) sin(j pi / 2) = sqrt(2/L) (1, 0, -1, 0, 1, ...)
     amplitude = numpy.sqrt(2.0 / L)
     midspan = 0.0
     for j in range(0, n_modes, 2):
         midspan += (amplitude if j % 4 == 0 else -amplitude) * x[N_VEHICLE + j]
-    out[2] = midspan
+    out[row, 2] = midspan
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -347,7 +347,7 @@ def rhs(t, state, params, road, flags, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, phi, dphi)
-    _evaluate(t, state, params, road, flags, dxdt, numpy.empty(0), phi, dphi)
+    _evaluate(t, state, params, road, flags, dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -358,7 +358,8 @@ def outputs(t, state, params, road, flags, out):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, phi, dphi)
-    _evaluate(t, state, params, road, flags, numpy.empty(state.shape[0]), out, phi, dphi)
+    _evaluate(t, state, params, road, flags, numpy.empty(state.shape[0]),
+              out.reshape((1, out.shape[0])), 0, phi, dphi)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -390,7 +391,6 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
     phi_end = numpy.empty((N_CONTACTS, n_modes))
     dphi_end = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(time[0], params, phi_start, dphi_start)
-    no_outputs = numpy.empty(0)
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
         t = time[s]
@@ -406,10 +406,10 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
         for j in range(4):
             shift = 0.0 if j == 0 else (0.5 * dt if j < 3 else dt)
             weight = 1.0 if j == 0 or j == 3 else 2.0
-            out = outputs[s] if j == 0 else no_outputs
             phi = phi_start if j == 0 else (phi_mid if j < 3 else phi_end)
             dphi = dphi_start if j == 0 else (dphi_mid if j < 3 else dphi_end)
-            _evaluate(t + shift, stage, params, road, flags, slope, out, phi, dphi)
+            _evaluate(t + shift, stage, params, road, flags, slope, outputs, s if j == 0 else -1,
+                      phi, dphi)
             if j == 0:
                 for m in range(nq):
                     accelerations[s, m] = slope[nq + m]

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=70634eb9ee12b3bdf053182aadf75e18a5e69d6bafebb6b267587b2c9852b102
+# vbi-generated: sha256=7aef2c2b49c54dc6a54fae136ac34de4f9796f57d0a8d75e8c7c9c837ffcc445
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -48,7 +48,7 @@ FASTMATH = {"nsz", "arcp", "contract"}
 
 MODEL = "moving_force"
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "70634eb9ee12b3bdf053182aadf75e18a5e69d6bafebb6b267587b2c9852b102"
+INPUT_HASH = "7aef2c2b49c54dc6a54fae136ac34de4f9796f57d0a8d75e8c7c9c837ffcc445"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -150,8 +150,8 @@ def contact_shapes(t, params, phi, dphi):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
-def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
-    """dX/dt into dxdt and, if out has room, OUTPUT_NAMES into out (one code path).
+def _evaluate(t, x, params, road, flags, dxdt, out, row, phi, dphi):
+    """dX/dt into dxdt and, if row >= 0, OUTPUT_NAMES into out[row] (one code path).
 
     phi, dphi: the mode shapes at the contacts at time t, from contact_shapes."""
     n_modes = phi.shape[1]
@@ -193,16 +193,16 @@ def _evaluate(t, x, params, road, flags, dxdt, out, phi, dphi):
         phi_1 = phi[0, j]
         dphi_1 = dphi[0, j]
         dxdt[nq + N_VEHICLE + j] = -numpy.pi**4*EI*mode**4*q_i*term_0/L**4 - c*q_i_dot*term_0 + contact_load_1*phi_1
-    if out.shape[0] == 0:
+    if row < 0:
         return
     # outputs (0 operations)
-    out[0] = P
+    out[row, 0] = P
     # y(L/2, t): phi_j(L/2) = sqrt(2/L) sin(j pi / 2) = sqrt(2/L) (1, 0, -1, 0, 1, ...)
     amplitude = numpy.sqrt(2.0 / L)
     midspan = 0.0
     for j in range(0, n_modes, 2):
         midspan += (amplitude if j % 4 == 0 else -amplitude) * x[N_VEHICLE + j]
-    out[1] = midspan
+    out[row, 1] = midspan
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -216,7 +216,7 @@ def rhs(t, state, params, road, flags, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, phi, dphi)
-    _evaluate(t, state, params, road, flags, dxdt, numpy.empty(0), phi, dphi)
+    _evaluate(t, state, params, road, flags, dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -227,7 +227,8 @@ def outputs(t, state, params, road, flags, out):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, phi, dphi)
-    _evaluate(t, state, params, road, flags, numpy.empty(state.shape[0]), out, phi, dphi)
+    _evaluate(t, state, params, road, flags, numpy.empty(state.shape[0]),
+              out.reshape((1, out.shape[0])), 0, phi, dphi)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -259,7 +260,6 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
     phi_end = numpy.empty((N_CONTACTS, n_modes))
     dphi_end = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(time[0], params, phi_start, dphi_start)
-    no_outputs = numpy.empty(0)
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
         t = time[s]
@@ -275,10 +275,10 @@ def rk4(time, state0, params, road, states, accelerations, outputs):
         for j in range(4):
             shift = 0.0 if j == 0 else (0.5 * dt if j < 3 else dt)
             weight = 1.0 if j == 0 or j == 3 else 2.0
-            out = outputs[s] if j == 0 else no_outputs
             phi = phi_start if j == 0 else (phi_mid if j < 3 else phi_end)
             dphi = dphi_start if j == 0 else (dphi_mid if j < 3 else dphi_end)
-            _evaluate(t + shift, stage, params, road, flags, slope, out, phi, dphi)
+            _evaluate(t + shift, stage, params, road, flags, slope, outputs, s if j == 0 else -1,
+                      phi, dphi)
             if j == 0:
                 for m in range(nq):
                     accelerations[s, m] = slope[nq + m]

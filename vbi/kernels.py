@@ -56,18 +56,31 @@ def scenario_values(scenario: Scenario, u0: float) -> dict:
     return values
 
 
-def system_matrix(kernel: ModuleType, t: float, params, road, flags, n_modes: int):
-    """(A, f) of dX/dt = A X + f at time t, column by column from the kernel (exact:
-    the right-hand side is affine in the state)."""
-    size = 2 * (kernel.N_VEHICLE + n_modes)
-    f = np.empty(size)
-    call_logged(kernel, "rhs", t, np.zeros(size), params, road, flags, f)
-    A = np.empty((size, size))
-    unit, column = np.zeros(size), np.empty(size)
-    for j in range(size):
+def system_matrix(kernel: ModuleType, t: float, params, road, n_modes: int,
+                  columns: int | None = None):
+    """(A, f) of dX/dt = A(t) X + f(t) at time t, Lambda_k from the contacts' positions at
+    t; only the first `columns` of A if given.
+
+    Column by column (exact: the right-hand side is affine in the state), each read off a
+    zero-length step of the kernel's own rk4 (its first stage is dX/dt at (t, X)), so no
+    other kernel function has to be compiled for it.
+    """
+    nq = kernel.N_VEHICLE + n_modes
+    size = 2 * nq
+    time = np.array([t, t])
+    states, accelerations = np.empty((2, size)), np.empty((2, nq))
+    outputs = np.empty((2, len(kernel.OUTPUT_NAMES)))
+
+    def derivative(state):
+        call_logged(kernel, "rk4", time, state, params, road, states, accelerations, outputs)
+        return np.concatenate([state[nq:], accelerations[0]])
+
+    unit = np.zeros(size)
+    f = derivative(unit)
+    A = np.zeros((size, size))
+    for j in range(size if columns is None else columns):
         unit[j] = 1.0
-        kernel.rhs(t, unit, params, road, flags, column)
         with np.errstate(invalid="ignore"):  # a non-finite road is reported by the run
-            A[:, j] = column - f
+            A[:, j] = derivative(unit) - f
         unit[j] = 0.0
     return A, f

@@ -106,10 +106,13 @@ class Harmonics:
         return 1.0 / self.n.max() if len(self) else np.inf
 
     def evenly_spaced(self) -> bool:
-        if len(self) < 2:
-            return False
-        step = np.diff(self.n)
-        return bool(np.allclose(step, step[0], rtol=1e-9, atol=0) and step[0] > 0)
+        """n_i = n_1 + (i - 1) dn with dn > 0 (to 1e-9): the FFT path applies."""
+        if "_evenly_spaced" not in self.__dict__:  # frozen: cache in the instance dict
+            step = np.diff(self.n)
+            even = len(self) >= 2 and bool(np.allclose(step, step[0], rtol=1e-9, atol=0)
+                                           and step[0] > 0)
+            self.__dict__["_evenly_spaced"] = even
+        return self.__dict__["_evenly_spaced"]
 
 
 def check_band(n_min, n_max, N) -> None:

@@ -100,14 +100,11 @@ class Crossing:
         """(t, A) at the middle of each segment of the time line (each set of flags).
 
         A does not depend on the road (it enters f only), so a smooth road is used."""
-        flags = np.empty(self.kernel.N_CONTACTS)
         smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
         out = []
         for start, end in zip(self.nodes[:-1], self.nodes[1:], strict=True):
             t = 0.5 * (start + end)
-            self.kernel.contact_flags(t, self.params, flags)
-            A, _ = system_matrix(self.kernel, t, self.params, smooth, flags, self.n_modes)
-            out.append((t, A))
+            out.append((t, system_matrix(self.kernel, t, self.params, smooth, self.n_modes)[0]))
         return out
 
     def eigenvalues(self) -> np.ndarray:
@@ -167,9 +164,8 @@ class Crossing:
         state = np.zeros(2 * nq)
         if nv == 0:
             return state
-        flags = np.empty(self.kernel.N_CONTACTS)
-        self.kernel.contact_flags(0.0, self.params, flags)
-        A, f = system_matrix(self.kernel, 0.0, self.params, self.road, flags, self.n_modes)
+        A, f = system_matrix(self.kernel, 0.0, self.params, self.road, self.n_modes,
+                             columns=nv)
         state[:nv] = np.linalg.solve(A[nq:nq + nv, :nv], -f[nq:nq + nv])
         return state
 
