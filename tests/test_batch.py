@@ -8,6 +8,7 @@ from vbi import batch, comfort
 from vbi.errors import SimulationError
 from vbi.params import Scenario
 from vbi.simulate import Crossing
+from vbi.summary import sampling_rate
 
 #: the comfort channels of `vbi simulate`'s summary (ISO 2631-1 Table A.2 weightings)
 CHANNELS = (("y_s1_ddot", "Wk"), ("y_s2_ddot", "Wk"), ("y_a_ddot", "Wk"), ("theta_ddot", "We"))
@@ -77,7 +78,7 @@ def test_weighted_a_w_equals_comfort_metrics_of_the_same_history(crossings):
     crossing = crossings[1]  # class C road at 108 km/h
     table = batch.run([crossing], groups=("comfort",))
     result = crossing.run()
-    fs = batch.sampling_rate(crossing)
+    fs = sampling_rate(crossing.time)
     assert fs == pytest.approx(1 / crossing.scenario.run.dt, rel=2e-3)
     for column, weighting in CHANNELS:
         iso = comfort.comfort_metrics(result[column], fs, weighting)

@@ -52,7 +52,7 @@ def test_uneven_rk4_grid_is_evenly_sampled_to_half_a_percent_and_a_w_unchanged(p
     """The grid has equal steps <= dt between axle events; treating it as uniform at the
     mean rate is checked against a linear resampling onto an exactly uniform 1 kHz grid."""
     t = paper_run.time
-    fs = sampling_rate(paper_run)
+    fs = sampling_rate(paper_run.time)
     assert fs == pytest.approx(1000.0, rel=1e-3)
     assert np.abs(np.diff(t) * fs - 1).max() < 5e-3
     uniform = t[0] + np.arange(int((t[-1] - t[0]) * 1000.0) + 1) / 1000.0

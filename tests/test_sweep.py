@@ -197,6 +197,9 @@ BAD = [
     (AXES + "road.realisations = 0\n", "road.realisations: 0 is not allowed"),
     # the step-size checks of a single run, for the combination that breaks them
     (AXES + "vehicle.speed_kmh = [72, 144]\n", "run.dt: 0.001 s is too coarse"),
+    # the ISO 2631-1 weightings need >= 250 Hz (a smooth road passes the road check)
+    ('[road]\nclass = "smooth"\n[axes]\nrun.dt = [1e-3, 5e-3]\n',
+     "run.dt: 0.005 s samples the accelerations at 200"),
     ("[study]\nmetrics = [\"comfrot\"]\n", "did you mean 'comfort'?"),
     ("[study]\nchunk = 0\n", "[study] chunk: 0 is not allowed"),
     (AXES + "road.seed = [1, 2]\nroad.realisations = 3\n", "[axes] road.seed: not allowed "

@@ -32,7 +32,7 @@ from . import comfort
 from .errors import SimulationError
 from .result import unit_of
 from .simulate import Crossing
-from .summary import COMFORT_CHANNELS
+from .summary import COMFORT_CHANNELS, sampling_rate
 
 #: a second-order section that passes its input unchanged (pads a shorter weighting)
 IDENTITY_SECTION = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
@@ -41,15 +41,6 @@ DAF, LIFT_OFF = "daf [-]", "lift_off [-]"
 
 # the workqueue threading layer aborts on parallel kernels launched from two threads at once
 _KERNEL_LOCK = threading.Lock()
-
-
-def sampling_rate(crossing: Crossing) -> float:
-    """Mean sampling rate of the crossing's grid, Hz: steps / duration.
-
-    The grid's steps are equal within each segment between entry and exit instants
-    and at most run.dt, so they differ from this mean by a few parts in 1e4.
-    """
-    return (crossing.time.size - 1) / crossing.t_end
 
 
 def comfort_channels(kernel) -> list[tuple[int, str]]:
@@ -74,12 +65,19 @@ def weighting_sections(weightings: tuple, fs_hz: float) -> np.ndarray:
 
 
 def prepare(scenarios, threads: int = 1) -> list[Crossing]:
-    """A Crossing per scenario (validated as a single run), built by `threads` threads
-    (the road tables' FFTs run without the GIL)."""
+    """A Crossing per scenario (validated as a single run, and sampled finely enough for
+    the ISO 2631-1 weightings), built by `threads` threads (the road tables' FFTs run
+    without the GIL)."""
     if threads <= 1 or len(scenarios) < 2:
-        return [Crossing(s) for s in scenarios]
+        return [_prepared(s) for s in scenarios]
     with ThreadPoolExecutor(threads) as pool:
-        return list(pool.map(Crossing, scenarios))
+        return list(pool.map(_prepared, scenarios))
+
+
+def _prepared(scenario) -> Crossing:
+    crossing = Crossing(scenario)
+    sampling_rate(crossing.time, scenario.run.dt)
+    return crossing
 
 
 def _column(name: str, weighting: dict) -> str:
@@ -129,7 +127,7 @@ def pack(crossings) -> tuple:
     times = [c.time for c in crossings]
     states = [c.initial_state() for c in crossings]
     roads = [c.road for c in crossings]
-    fs = np.array([sampling_rate(c) for c in crossings])
+    fs = np.array([sampling_rate(c.time) for c in crossings])
     weightings = tuple(w for _, w in comfort_channels(kernel))
     weighting = np.array([weighting_sections(weightings, f) for f in fs])
     weighted = _weighted(kernel)

@@ -46,7 +46,7 @@ from .study_cases import (
     ei_text,
     study_rigidities,
 )
-from .summary import sampling_rate
+from .summary import result_sampling_rate
 
 COMMAND = "reproduce"
 
@@ -77,7 +77,7 @@ def crossing_metrics(case: Case) -> dict:
     scenario = case.scenario()
     crossing = Crossing(scenario)
     result = crossing.run()
-    fs = sampling_rate(result)
+    fs = result_sampling_rate(result)
     on = result["x_front"] > -1e-6  # the bridge and beyond (x_front[0] = 0 up to round-off)
     centre = result["x_front"][on] - scenario.vehicle.b1
     second = centre >= scenario.bridge.L / 2

@@ -79,7 +79,8 @@ class Result:
 
         meta = dict(model=kernel.MODEL, surface_velocity=kernel.SURFACE_VELOCITY,
                     kernel_hash=kernel.INPUT_HASH, vbi_version=__version__,
-                    n_modes=n_modes, bridge_length_m=float(crossing.scenario.bridge.L),
+                    n_modes=n_modes, dt_s=float(crossing.scenario.run.dt),
+                    bridge_length_m=float(crossing.scenario.bridge.L),
                     scenario_toml=dumps(crossing.scenario))
         return cls(columns, meta)
 

@@ -10,8 +10,6 @@ and not labelled (Annex C's bands are for translational a_w in m/s^2).
 
 from __future__ import annotations
 
-import tomllib
-
 import numpy as np
 
 from . import comfort
@@ -45,35 +43,34 @@ def rms(signal) -> float:
     return float(np.sqrt(np.mean(np.square(signal))))
 
 
-def sampling_rate(result: Result) -> float:
-    """Mean sampling rate (n - 1) / (t_end - t_0) of the record, Hz.
+def sampling_rate(time, dt: float | None = None) -> float:
+    """Mean sampling rate (n - 1) / (t_end - t_0) of a run's step grid `time` (s), Hz.
 
     The RK4 grid has equal steps <= run.dt within each segment between axle entry and exit
     instants, so the samples are treated as evenly spaced at this rate (at dt = 1 ms the
     steps differ from 1 / rate by < 0.5 %, in the 0.15 s before the rear axle enters).
-    InputError if it is below comfort.MIN_SAMPLING_RATE_HZ (the weighting filters).
+    The one definition for single runs (summary, reproduce) and sweeps (vbi.batch).
+    InputError if it is below comfort.MIN_SAMPLING_RATE_HZ (the weighting filters),
+    naming the run's step dt (s) if given, else the mean step.
     """
-    time = result.time
     fs = (time.size - 1) / (time[-1] - time[0])
     if fs < comfort.MIN_SAMPLING_RATE_HZ:
         raise InputError(
-            f"run.dt: {_run_dt(result):.4g} s samples the accelerations at {fs:.4g} Hz; the "
-            f"ISO 2631-1 weighting filters need >= {comfort.MIN_SAMPLING_RATE_HZ:g} Hz; allowed: "
-            f"run.dt <= {1.0 / comfort.MIN_SAMPLING_RATE_HZ:g} s")
+            f"run.dt: {float(dt) if dt is not None else 1.0 / fs:.4g} s samples the "
+            f"accelerations at {fs:.4g} Hz; the ISO 2631-1 weighting filters need "
+            f">= {comfort.MIN_SAMPLING_RATE_HZ:g} Hz; "
+            f"allowed: run.dt <= {1.0 / comfort.MIN_SAMPLING_RATE_HZ:g} s")
     return fs
 
 
-def _run_dt(result: Result) -> float:
-    """run.dt of the scenario that made the result (its mean step if not recorded), s."""
-    try:
-        return float(tomllib.loads(result.meta["scenario_toml"])["run"]["dt"])
-    except (KeyError, TypeError, ValueError, tomllib.TOMLDecodeError):
-        return float((result.time[-1] - result.time[0]) / (result.time.size - 1))
+def result_sampling_rate(result: Result) -> float:
+    """sampling_rate of a Result's record, naming its run.dt (kept in its metadata)."""
+    return sampling_rate(result.time, result.meta.get("dt_s"))
 
 
 def comfort_of(result: Result) -> dict[str, comfort.ComfortMetrics]:
     """ISO 2631-1 metrics of each COMFORT_CHANNELS history over the whole record, by label."""
-    fs = sampling_rate(result)
+    fs = result_sampling_rate(result)
     return {label: comfort.comfort_metrics(result[column], fs, weighting)
             for label, column, weighting in COMFORT_CHANNELS}
 
@@ -98,7 +95,7 @@ def summarize(result: Result) -> dict:
         if weighting in LABELLED_WEIGHTINGS:
             out[f"{label}: comfort (ISO 2631-1 Annex C)"] = m.label
     out["comfort record duration [s]"] = float(result.time[-1] - result.time[0])
-    out["comfort sampling rate [Hz]"] = sampling_rate(result)
+    out["comfort sampling rate [Hz]"] = result_sampling_rate(result)
     deflection = result["midspan_deflection"]
     out["peak midspan deflection [m]"] = float(np.abs(deflection).max())
     forces = [n for n in result.names if n.startswith("tyre_force")]
@@ -114,7 +111,7 @@ def comfort_rows(result: Result) -> list[str]:
     lines = [
         f"ISO 2631-1 comfort over the whole record: t = {time[0]:.4g} to {time[-1]:.4g} s "
         f"({time[-1] - time[0]:.4g} s, front axle x = {x[0]:.4g} to {x[-1]:.4g} m), "
-        f"{sampling_rate(result):.4g} Hz",
+        f"{result_sampling_rate(result):.4g} Hz",
         f"{'location':<22} {'weighting':>9} {'a_w':>10} {'VDV':>10}  unit (a_w; VDV)     "
         "Annex C comfort reaction",
     ]
@@ -158,5 +155,5 @@ def format_table(result: Result, extra_rows=()) -> str:
 
 
 __all__ = ["ACCELERATIONS", "COMFORT_CHANNELS", "comfort_of", "comfort_rows", "format_table",
-           "rms", "sampling_rate", "summarize"]
+           "result_sampling_rate", "rms", "sampling_rate", "summarize"]
 
