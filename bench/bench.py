@@ -99,6 +99,7 @@ def clear_caches():
     from vbi.bridge import config
 
     config._build.cache_clear()
+    config._sine_frequency_limit.cache_clear()
     crossing_module._STABILITY.clear()
 
 

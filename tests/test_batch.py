@@ -6,7 +6,7 @@ import pytest
 
 from vbi import batch, comfort
 from vbi.crossing import Crossing
-from vbi.errors import SimulationError
+from vbi.errors import InputError, SimulationError
 from vbi.params import Scenario
 from vbi.summary import sampling_rate
 
@@ -149,3 +149,50 @@ def test_non_finite_state_raises_simulation_error(crossings):
     with pytest.raises(SimulationError, match="non-finite at step 1"):
         batch.integrate(crossing.kernel, arguments)
     assert np.isnan(arguments[-2]).all()
+
+
+def _same_crossing(a, b):
+    """Every array and number a Crossing hands to its kernel, equal bit for bit."""
+    for name in ("params", "bridge_array", "probes", "road", "time"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+    assert (a.u0, a.speed, a.accel, a.t_end, a.offsets) == (b.u0, b.speed, b.accel, b.t_end,
+                                                          b.offsets)
+
+
+@pytest.mark.parametrize("seed", [2, 12345, 2**53 - 1])
+def test_a_realisation_from_its_configuration_equals_a_crossing_built_in_full(seed):
+    base = SCENARIOS[1]
+    template = Crossing(base)
+    scenario = base.replace(**{"road.seed": seed})
+    shared, full = template.with_road_seed(scenario), Crossing(scenario)
+    _same_crossing(shared, full)
+    assert not np.array_equal(shared.road, template.road)  # its own road, not the template's
+    assert shared.bridge is template.bridge and shared.scenario is scenario
+    a, b = shared.run(), full.run()
+    for column in ("y_s1_ddot", "tyre_force_2", "q_1", "road_1", "deflection_x50"):
+        np.testing.assert_array_equal(a[column], b[column], err_msg=column)
+    np.testing.assert_array_equal(template.run()["y_s1_ddot"], Crossing(base).run()["y_s1_ddot"])
+
+
+def test_prepare_by_configuration_equals_prepare_one_by_one():
+    """batch.prepare with configuration keys (realisations share their configuration's
+    bridge, grid and checks) gives the Crossings of preparing each case in full, and the
+    same metrics."""
+    scenarios = [SCENARIOS[0].replace(**{"road.seed": s, "road.class": c})
+                 for c in ("A", "D") for s in (1, 2, 3)]
+    keys = [c for c in ("A", "D") for _ in range(3)]
+    shared = batch.prepare(scenarios, threads=2, configurations=keys)
+    alone = batch.prepare(scenarios)
+    for a, b in zip(shared, alone, strict=True):
+        _same_crossing(a, b)
+    one, other = batch.run(shared), batch.run(alone)
+    for column in one:
+        np.testing.assert_array_equal(one[column], other[column], err_msg=column)
+
+
+def test_a_bad_seed_is_refused_for_a_realisation_as_for_a_crossing():
+    template = Crossing(SCENARIOS[0])
+    scenario = SCENARIOS[0].replace()
+    scenario.road.seed = -1  # past replace's checks, as a hand-made scenario may be
+    with pytest.raises(InputError, match="road.seed"):
+        template.with_road_seed(scenario)

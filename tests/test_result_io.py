@@ -180,3 +180,30 @@ def test_simulate_plots_vector_svg_and_pdf(tmp_path, capsys):
     assert "<svg" in (tmp_path / "run.svg").read_text()
     assert (tmp_path / "run.pdf").read_bytes()[:5] == b"%PDF-"
     assert sorted(os.listdir(tmp_path)) == ["run.pdf", "run.svg"]
+
+
+def test_derived_columns_are_made_once_when_read_and_a_run_keeps_the_scenario_it_ran(tmp_path):
+    """A run's derived columns (road under the contacts, bridge outputs, static response)
+    are Deferred: made at the first read, then kept; pickling and saving make them all; the
+    scenario's TOML is the one that ran, whatever changes the scenario later."""
+    import pickle
+
+    from vbi.crossing import Crossing
+
+    scenario = params.Scenario().replace(**{"bridge.L": 20.0, "run.run_out": 0.0,
+                                            "road.class": "B"})
+    crossing = Crossing(scenario)
+    run = crossing.run()
+    scenario.road.class_ = "E"
+    assert 'class = "B"' in run.meta["scenario_toml"]
+    first = run["deflection_x10"]
+    assert run["deflection_x10"] is first
+    modal = np.column_stack([run[f"q_{j}"] for j in range(1, crossing.n_modes + 1)])
+    np.testing.assert_array_equal(first, crossing.bridge.deflection([10.0], modal)[:, 0])
+    np.testing.assert_array_equal(run["static_deflection_x10"],
+                                  crossing.static_response()[:, 0])
+    for loaded in (pickle.loads(pickle.dumps(run)), Result.load(run.save(tmp_path / "r.npz"))):
+        assert set(loaded.names) == set(run.names)
+        for name in run.names:
+            np.testing.assert_array_equal(loaded[name], run[name], err_msg=name)
+        assert dict(loaded.meta) == dict(run.meta)

@@ -600,15 +600,19 @@ def test_a_study_of_too_many_cases_is_refused_before_it_is_expanded(tmp_path, ca
 
 def test_memory_estimate_of_a_case_matches_what_its_crossing_allocates():
     """held_bytes (the arrays a prepared case holds) against tracemalloc's count of what
-    preparing a chunk of 12 cases allocated and kept (numpy reports to tracemalloc)."""
+    preparing a chunk of 12 cases allocated and kept (numpy reports to tracemalloc): the
+    chunk's arrays counted once (its realisations share their configuration's bridge and
+    grid), and the budget's bound, every case as if it shared nothing, above it."""
     s = study.parse(STUDY.replace("chunk = 3", "chunk = 12"))
     sweep.prepare_chunk(s, 0, 1)  # warm caches (kernels, eigenvalues, weightings)
     tracemalloc.start()
     rows, crossings = sweep.prepare_chunk(s, 1, 1)
     kept, _ = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    estimate = sum(sweep.held_bytes(c) for c in crossings)
-    assert estimate == pytest.approx(kept, rel=0.15)
+    seen = set()
+    assert sum(sweep.held_bytes(c, seen=seen) for c in crossings) == pytest.approx(kept,
+                                                                                  rel=0.15)
+    assert sum(sweep.held_bytes(c) for c in crossings) >= kept
 
 
 def test_chunks_beyond_the_memory_budget_are_refused_naming_the_chunk_that_fits(

@@ -65,14 +65,38 @@ def weighting_sections(weightings: tuple, fs_hz: float) -> np.ndarray:
     return sections
 
 
-def prepare(scenarios, threads: int = 1) -> list[Crossing]:
+def prepare(scenarios, threads: int = 1, configurations=None) -> list[Crossing]:
     """A Crossing per scenario (validated as a single run, and sampled finely enough for
     the ISO 2631-1 weightings), built by `threads` threads (the road tables' FFTs run
-    without the GIL)."""
-    if threads <= 1 or len(scenarios) < 2:
-        return [_prepared(s) for s in scenarios]
+    without the GIL). configurations: a key per scenario, equal for scenarios that differ
+    in road.seed alone (a study's realisations): the first of each key is prepared in
+    full, the others from it with their own road (Crossing.with_road_seed)."""
+    keys = list(range(len(scenarios)) if configurations is None else configurations)
+    first = {}
+    for i, key in enumerate(keys):
+        first.setdefault(key, i)
+    firsts = sorted(first.values())
+    out = dict(zip(firsts, _map(_prepared, [scenarios[i] for i in firsts], threads),
+                   strict=True))
+    rest = [i for i in range(len(scenarios)) if i not in out]
+    made = _map(lambda i: with_road_seed(out[first[keys[i]]], scenarios[i]), rest, threads)
+    out.update(zip(rest, made, strict=True))
+    return [out[i] for i in range(len(scenarios))]
+
+
+def _map(function, items, threads: int) -> list:
+    if threads <= 1 or len(items) < 2:
+        return [function(item) for item in items]
     with ThreadPoolExecutor(threads) as pool:
-        return list(pool.map(_prepared, scenarios))
+        return list(pool.map(function, items))
+
+
+def with_road_seed(template, scenario):
+    """`template` (a prepared Crossing) for a scenario that differs from its own in road.seed
+    alone; a traffic case is prepared in full."""
+    if isinstance(template, Crossing):
+        return template.with_road_seed(scenario)
+    return _prepared(scenario)
 
 
 def _prepared(scenario) -> Crossing:

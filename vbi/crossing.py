@@ -11,6 +11,7 @@ stability bound that holds for every contact position (vbi.stability).
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -147,11 +148,22 @@ class Crossing:
         self._check_road_resolution()
         x_lo = values["u0"] + min(offsets)  # rear contact at t = 0
         x_hi = L + scenario.run.run_out + max(offsets) - min(offsets)  # front at t_end
-        patch = scenario.road.contact_length
-        self.road = road_module.road_table(self.harmonics, x_lo, x_hi, patch, margin=1.0)
+        self.road_span = (x_lo, x_hi, scenario.road.contact_length)  # m: the table's reach
+        self.road = road_module.road_table(self.harmonics, *self.road_span, margin=1.0)
         self.time = motion.step_grid(nodes, scenario.run.dt)
         self.unilateral = scenario.run.contact == "unilateral"
         self._check_stability()
+
+    def with_road_seed(self, scenario: Scenario) -> Crossing:
+        """This crossing for `scenario`, which differs from this one's scenario in road.seed
+        alone (a study's realisations of one configuration): the same bridge, parameters,
+        grid and checks (none of them reads the road's phases), the scenario's own road
+        (its fields checked as by `Scenario.validate`)."""
+        crossing = copy.copy(self)
+        crossing.scenario = scenario
+        crossing.harmonics = road_module.from_config(scenario.road)
+        crossing.road = road_module.road_table(crossing.harmonics, *self.road_span, margin=1.0)
+        return crossing
 
     # --- checks before the run ----------------------------------------------------------
     def _check_size(self, histories: bool = True) -> None:

@@ -252,9 +252,16 @@ def model_fields(model: str) -> tuple[Field, ...]:
     from .kernels import model_module
 
     kernel = model_module(model)
-    return tuple(_f("vehicle", name, float(default), unit, doc, check, lower, upper,
-                    kind="float")
-                 for name, default, unit, doc, check, lower, upper in kernel.MODEL_PARAMETERS)
+    fields = _MODEL_FIELDS.get(kernel)
+    if fields is None:  # once per kernel module (a regenerated model is a new module)
+        fields = _MODEL_FIELDS[kernel] = tuple(
+            _f("vehicle", name, float(default), unit, doc, check, lower, upper, kind="float")
+            for name, default, unit, doc, check, lower, upper in kernel.MODEL_PARAMETERS)
+    return fields
+
+
+#: the [vehicle] fields of each loaded kernel module (model_fields)
+_MODEL_FIELDS: dict = {}
 
 
 def _other_models_hint(key: str, model: str) -> str:
@@ -353,10 +360,12 @@ class Scenario:
 
     def validate(self) -> Scenario:
         for section in self.sections:
+            values = self.section(section)._values
             for f in self.fields(section):
-                check(f, getattr(self.section(section), f.name))
+                check(f, values[f.name])
+        values = self.traffic._values
         for f in TRAFFIC_STREAM_FIELDS:
-            check(f, getattr(self.traffic, f.name))
+            check(f, values[f.name])
         if self.traffic.flow and self.vehicles:
             raise InputError(f"traffic.flow: {self.traffic.flow} veh/h draws the vehicles, but "
                              f"[[{VEHICLES}]] lists them too; give one (traffic.flow = 0: off)")
@@ -556,15 +565,14 @@ def check(f: Field, value) -> None:
         if f.kind == "choice" and value not in f.choices:
             raise InputError(f"{f.dotted}: {value!r} is not one of {', '.join(f.choices)}")
         return
-    values = value if f.kind == "floats" else [value]
-    unit = "" if f.unit == "-" else f" {f.unit}"
-    for v in values:
-        shown = f"{v}{unit}"
+    positive = f.check == "positive"
+    for v in (value if f.kind == "floats" else (value,)):
+        if (v > f.lower if positive else v >= f.lower) and v <= f.upper and math.isfinite(v):
+            continue
+        shown = f"{v}" if f.unit == "-" else f"{v} {f.unit}"
         if not math.isfinite(v):
             raise InputError(f"{f.dotted}: {shown} is not allowed; it must be finite")
-        low_ok = v > f.lower if f.check == "positive" else v >= f.lower
-        if not (low_ok and v <= f.upper):
-            raise InputError(f"{f.dotted}: {shown} is not allowed; it must be {f.rule()}")
+        raise InputError(f"{f.dotted}: {shown} is not allowed; it must be {f.rule()}")
 
 
 def from_dict(data: dict, base: Scenario | None = None) -> Scenario:

@@ -11,11 +11,13 @@ DOFs are measured from static equilibrium on a rigid, smooth road.
 from __future__ import annotations
 
 import csv
+import functools
 import hashlib
 import io
 import json
 import re
 import zipfile
+from collections.abc import MutableMapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -65,10 +67,52 @@ def unit_of(name: str, dof_units: dict | None = None) -> str:
 VEHICLE_COLUMN = re.compile(r"v\d+\.")
 
 
+class Deferred(MutableMapping):
+    """A mapping, in insertion order, whose values may be given as functions of no
+    arguments: each is called at the first access to its key and its value kept. A run's
+    derived columns (the road under each contact, the bridge's outputs and static
+    response) and its scenario's TOML text are made only when read; pickling, saving and
+    iterating over the values make them all."""
+
+    def __init__(self, values=()):
+        self._values = dict(values)
+
+    def __getitem__(self, key):
+        value = self._values[key]
+        if callable(value):
+            value = self._values[key] = value()
+        return value
+
+    def __setitem__(self, key, value):
+        self._values[key] = value
+
+    def __delitem__(self, key):
+        del self._values[key]
+
+    def __iter__(self):
+        return iter(self._values)
+
+    def __len__(self):
+        return len(self._values)
+
+    def __contains__(self, key):
+        return key in self._values
+
+    def __getstate__(self):
+        return {key: self[key] for key in self._values}
+
+    def __setstate__(self, state):
+        self._values = dict(state)
+
+    def __repr__(self):
+        return f"Deferred({list(self._values)})"
+
+
 def vehicle_columns(kernel, positions, rates, accelerations, outputs, road_under) -> dict:
     """A vehicle's columns: its DOFs with `_dot` and `_ddot` (arrays (T, N_VEHICLE)), its
-    kernel's outputs (contact forces first), the road under each contact `road_k` (m) and,
-    for tyres, `contact_loss` (1 where a tyre would pull)."""
+    kernel's outputs (contact forces first), the road under each contact `road_k` (m;
+    road_under() gives r(xi_k) as (T, N_CONTACTS), called when a road_k is first read)
+    and, for tyres, `contact_loss` (1 where a tyre would pull)."""
     columns = {}
     for j, name in enumerate(kernel.VEHICLE_DOFS):
         columns[name] = positions[:, j]
@@ -76,32 +120,50 @@ def vehicle_columns(kernel, positions, rates, accelerations, outputs, road_under
         columns[f"{name}_ddot"] = accelerations[:, j]
     for j, name in enumerate(kernel.OUTPUT_NAMES):
         columns[name] = outputs[:, j] + 0.0  # a flying tyre's 0 * (negative) is 0, not -0
-    for k, height in enumerate(road_under, start=1):
-        columns[f"road_{k}"] = height  # r(xi_k): the profile under contact k
-    forces = [n for n, tyre in zip(kernel.CONTACT_FORCES, kernel.TYRES, strict=True) if tyre]
+    under = functools.cache(road_under)
+    for k in range(kernel.N_CONTACTS):  # r(xi_k): the profile under contact k
+        columns[f"road_{k + 1}"] = functools.partial(_column_of, under, k)
+    forces = [columns[n] for n, tyre in zip(kernel.CONTACT_FORCES, kernel.TYRES, strict=True)
+              if tyre]
     if forces:
-        columns["contact_loss"] = np.any([columns[n] < 0 for n in forces], axis=0) * 1.0
+        columns["contact_loss"] = lambda: np.any([f < 0 for f in forces], axis=0) * 1.0
     return columns
+
+
+def _column_of(table, k: int) -> np.ndarray:
+    return np.ascontiguousarray(table()[:, k])
 
 
 def bridge_columns(bridge, output_x, q, q_dot, q_ddot, static_deflection,
                    static_moment) -> dict:
     """The modal coordinates q_j with their rates, and at each output point the deflection
-    with its rates, bending moment, shear and the static deflection and moment."""
+    with its rates, bending moment, shear and the static deflection and moment
+    (static_deflection() and static_moment() give them as (T, len(output_x)), called when
+    first read; the others are made when read too)."""
     columns = {}
     for j in range(q.shape[1]):
         columns[f"q_{j + 1}"] = q[:, j]
         columns[f"q_{j + 1}_dot"] = q_dot[:, j]
         columns[f"q_{j + 1}_ddot"] = q_ddot[:, j]
+    static_deflection, static_moment = (functools.cache(static_deflection),
+                                        functools.cache(static_moment))
     for o, (x, name) in enumerate(zip(output_x, output_names(output_x), strict=True)):
-        columns[f"deflection_{name}"] = bridge.deflection([x], q)[:, 0]
-        columns[f"deflection_{name}_dot"] = bridge.deflection([x], q_dot)[:, 0]
-        columns[f"deflection_{name}_ddot"] = bridge.deflection([x], q_ddot)[:, 0]
-        columns[f"moment_{name}"] = bridge.moment([x], q)[:, 0]
-        columns[f"shear_{name}"] = bridge.shear([x], q)[:, 0]
-        columns[f"static_deflection_{name}"] = static_deflection[:, o]
-        columns[f"static_moment_{name}"] = static_moment[:, o]
+        at = [x]
+        columns[f"deflection_{name}"] = functools.partial(_at, bridge.deflection, at, q)
+        columns[f"deflection_{name}_dot"] = functools.partial(_at, bridge.deflection, at, q_dot)
+        columns[f"deflection_{name}_ddot"] = functools.partial(_at, bridge.deflection, at,
+                                                               q_ddot)
+        columns[f"moment_{name}"] = functools.partial(_at, bridge.moment, at, q)
+        columns[f"shear_{name}"] = functools.partial(_at, bridge.shear, at, q)
+        columns[f"static_deflection_{name}"] = functools.partial(_column_of, static_deflection,
+                                                                 o)
+        columns[f"static_moment_{name}"] = functools.partial(_column_of, static_moment, o)
     return columns
+
+
+def _at(response, x, modal) -> np.ndarray:
+    """response(x, modal) at the one point x, as a column."""
+    return response(x, modal)[:, 0]
 
 
 def model_meta(kernel) -> dict:
@@ -127,10 +189,28 @@ def bridge_meta(bridge, output_x, dt: float) -> dict:
                 supports_m=[float(s.x) for s in bridge.supports if s.kind != "spring"])
 
 
+def scenario_text(scenario):
+    """params.dumps of the scenario as it is now, made when first read (a function for a
+    Deferred mapping: the scenario is copied, so a later change to it does not show)."""
+    from .params import dumps
+
+    copy = scenario.replace()
+    return lambda: dumps(copy)
+
+
 @dataclass
 class Result:
+    """A run's columns (time first) and metadata; both are Deferred mappings: derived
+    columns are made when first read."""
+
     columns: dict[str, np.ndarray]
     meta: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        if not isinstance(self.columns, Deferred):
+            self.columns = Deferred(self.columns)
+        if not isinstance(self.meta, Deferred):
+            self.meta = Deferred(self.meta)
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.columns[name]
@@ -156,28 +236,25 @@ class Result:
         from .road import hermite
 
         nv, nq = kernel.N_VEHICLE, kernel.N_VEHICLE + crossing.n_modes
-        xi = crossing.contact_positions(time)
-        under = hermite(crossing.road, xi, slope=False)  # r(xi_k): the profile under k
-        under = [np.ascontiguousarray(under[:, k]) for k in range(xi.shape[1])]
+        xi = functools.cache(lambda: crossing.contact_positions(time))
+        static = functools.cache(lambda: crossing.static_coordinates(xi()))
         vehicle = vehicle_columns(kernel, states[:, :nv], states[:, nq:nq + nv],
-                                  accelerations[:, :nv], outputs, under)
-        static = crossing.static_coordinates(xi)
+                                  accelerations[:, :nv], outputs,
+                                  lambda: hermite(crossing.road, xi(), slope=False))
         bridge = bridge_columns(crossing.bridge, crossing.output_x, states[:, nv:nq],
                                 states[:, nq + nv:], accelerations[:, nv:],
-                                crossing.static_outputs(static, 0),
-                                crossing.static_outputs(static, 2))
+                                lambda: crossing.static_outputs(static(), 0),
+                                lambda: crossing.static_outputs(static(), 2))
         # the states first (vehicle DOFs, then modes), then the outputs, then the bridge's
         dofs, modes = 3 * nv, 3 * crossing.n_modes
         order = (list(vehicle)[:dofs] + list(bridge)[:modes] + list(vehicle)[dofs:]
                  + list(bridge)[modes:])
         both = vehicle | bridge
         columns = {"time": time, "x_front": x_front} | {n: both[n] for n in order}
-        from .params import dumps
-
         meta = dict(model_meta(kernel), contact=crossing.scenario.run.contact,
                     **bridge_meta(crossing.bridge, crossing.output_x, crossing.scenario.run.dt),
                     events=[[float(v) for v in e] for e in events],
-                    scenario_toml=dumps(crossing.scenario))
+                    scenario_toml=scenario_text(crossing.scenario))
         return cls(columns, meta)
 
     def vehicle(self, index: int) -> Result:
@@ -243,7 +320,7 @@ class Result:
         path = check_output(path, field)
         if path.suffix == ".npz":
             atomic_write(path, lambda fh: np.savez(
-                fh, **self.columns, __meta__=np.array(json.dumps(self.meta))), field)
+                fh, **self.columns, __meta__=np.array(json.dumps(dict(self.meta)))), field)
         elif path.suffix == ".csv":
             text = self._csv_text()
             sidecar = dict(self.meta, columns=self.names, units=self.units,

@@ -191,11 +191,8 @@ def iso8608(G_d0: float, n_min=ISO_BAND[0], n_max=ISO_BAND[1], N=1000, waviness=
     from .budget import check_memory
 
     check_memory("road.N", GRID_BYTES_PER_HARMONIC * N, f"{N} road harmonics")
-    dn = (n_max - n_min) / N
-    n = n_min + dn * np.arange(N)
-    with np.errstate(all="ignore"):  # an overflow is reported below, not warned about
-        G_d = G_d0 * (n / n0) ** (-waviness)
-        A = np.sqrt(2.0 * PSD_FACTOR[amplitude] * G_d * dn)
+    n, A, even = _iso8608_amplitudes(float(G_d0), float(n_min), float(n_max), N,
+                                     float(waviness), amplitude, float(n0))
     if not np.all(np.isfinite(A)):
         raise InputError(f"road.G_d: G_d(n0) = {G_d0:g} m^3 with w = {waviness:g} from "
                          f"n_min = {n_min:g} cycles/m overflows; allowed: a smaller G_d, "
@@ -203,7 +200,23 @@ def iso8608(G_d0: float, n_min=ISO_BAND[0], n_max=ISO_BAND[1], N=1000, waviness=
     if not 0 <= seed <= SEED_MAX:
         raise InputError(f"road.seed: {seed!r} is not allowed; allowed: an integer 0 to 2^64 - 1")
     phase = np.random.default_rng(seed).uniform(0.0, 2 * np.pi, N)
-    return Harmonics(n, A, phase)
+    harmonics = Harmonics(n, A, phase)
+    harmonics.__dict__["_evenly_spaced"] = even  # the same n: the same answer
+    return harmonics
+
+
+@functools.lru_cache(maxsize=16)
+def _iso8608_amplitudes(G_d0, n_min, n_max, N, waviness, amplitude, n0):
+    """(n, A, Harmonics.evenly_spaced) of iso8608, read-only: a study's realisations share
+    them (the phases alone differ)."""
+    dn = (n_max - n_min) / N
+    n = n_min + dn * np.arange(N)
+    with np.errstate(all="ignore"):  # an overflow is reported by iso8608, not warned about
+        G_d = G_d0 * (n / n0) ** (-waviness)
+        A = np.sqrt(2.0 * PSD_FACTOR[amplitude] * G_d * dn)
+    n.flags.writeable = False
+    A.flags.writeable = False
+    return n, A, Harmonics(n, A, A).evenly_spaced()
 
 
 def smooth() -> Harmonics:

@@ -199,6 +199,14 @@ class Study:
             overrides[SEED] = seed
         return {c: row[c] for c in self.columns()}, self.base.replace(**overrides)
 
+    def configuration_of(self, i: int) -> tuple[int, ...]:
+        """The indices of case i along the axes other than the road's phases (seed,
+        realisations): cases with the same differ in road.seed alone."""
+        index = list(np.unravel_index(i, self.shape))
+        if self.realisations:
+            index.pop(self.realisation_position)
+        return tuple(int(k) for a, k in zip(self.axes, index, strict=True) if a.name != SEED)
+
     def configurations(self) -> list[tuple[dict, Scenario]]:
         """({axis: value}, scenario) per combination of the axes other than the road's
         phases (seed, realisations): every check of a single run (validation, RK4

@@ -110,9 +110,11 @@ def prepare_chunk(study, chunk: int, threads: int):
     from . import batch
 
     study.check_inputs()
-    rows, scenarios = zip(*(study.case(i) for i in study.chunk_cases(chunk)), strict=True)
+    cases = study.chunk_cases(chunk)
+    rows, scenarios = zip(*(study.case(i) for i in cases), strict=True)
     try:
-        return rows, batch.prepare(list(scenarios), threads)
+        return rows, batch.prepare(list(scenarios), threads,
+                                   [study.configuration_of(i) for i in cases])
     except InputError:  # name the first case that fails
         for row, scenario in zip(rows, scenarios, strict=True):
             try:
@@ -129,12 +131,16 @@ def prepare_cases(study, indices):
 
     study.check_inputs()
     rows, scenarios = zip(*(study.case(i) for i in indices), strict=True)
-    crossings = []
-    for row, scenario in zip(rows, scenarios, strict=True):
+    crossings, templates = [], {}
+    for i, row, scenario in zip(indices, rows, scenarios, strict=True):
+        key = study.configuration_of(i)
         try:
-            crossings.append(batch.Case.of(batch.prepare([scenario])[0]))
+            crossing = (batch.prepare([scenario])[0] if key not in templates else
+                        batch.with_road_seed(templates[key], scenario))
         except InputError as e:
             raise _described({c.split(" [")[0]: v for c, v in row.items()}, e) from None
+        templates.setdefault(key, crossing)
+        crossings.append(batch.Case.of(crossing))
     return rows, crossings
 
 
@@ -182,15 +188,20 @@ class Needs:
     steps_per_case: float
 
 
-def held_bytes(obj, depth: int = 2) -> int:
+def held_bytes(obj, depth: int = 2, seen: set | None = None) -> int:
     """Bytes of the numpy arrays an object (a Crossing) holds, through `depth` levels of
-    vbi objects (its road harmonics, ...)."""
+    vbi objects (its road harmonics, ...); arrays whose id is in `seen` are not counted
+    (pass one set for several objects to count what they share once; without it, the
+    bytes of one case as if it shared nothing: the budget's upper bound)."""
+    seen = set() if seen is None else seen
     total = 0
     for value in vars(obj).values():
         if isinstance(value, np.ndarray):
-            total += value.nbytes
+            if id(value) not in seen:
+                seen.add(id(value))
+                total += value.nbytes
         elif depth and type(value).__module__.startswith("vbi.") and hasattr(value, "__dict__"):
-            total += held_bytes(value, depth - 1)
+            total += held_bytes(value, depth - 1, seen)
     return total
 
 

@@ -21,6 +21,7 @@ the bridge.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 
@@ -34,7 +35,7 @@ from .crossing import BYTES_PER_ENTRY, Crossing, check_steps, static_modal, stat
 from .errors import InputError
 from .kernels import call_logged, load, parameter_array, scenario_values
 from .params import VEHICLES, Scenario, Section, section_fields
-from .result import Result, bridge_columns, bridge_meta, model_meta, vehicle_columns
+from .result import Result, bridge_columns, bridge_meta, model_meta, scenario_text, vehicle_columns
 
 #: columns of the traffic kernel's layout (generated/traffic.py)
 MODULE, DOF, OUTPUT, CONTACT, DIRECTION = range(5)
@@ -396,8 +397,6 @@ class Traffic:
         return self._result(args, states, accelerations, outputs)
 
     def _result(self, args, states, accelerations, outputs) -> Result:
-        from .params import dumps
-
         time, n = self.time, self.n_modes
         nv = int(sum(c.kernel.N_VEHICLE for c in self.crossings))
         nq = nv + n
@@ -410,12 +409,12 @@ class Traffic:
             prefix = f"v{i + 1}."
             x = self.positions(i)
             columns[f"{prefix}x_front"] = x[:, 0]
-            under = road_module.hermite(self.roads[i], c.contact_positions(time), slope=False)
-            under = [np.ascontiguousarray(under[:, k]) for k in range(under.shape[1])]
             own = vehicle_columns(kernel, states[:, start:start + size],
                                   states[:, nq + start:nq + start + size],
                                   accelerations[:, start:start + size],
-                                  outputs[:, out:out + len(kernel.OUTPUT_NAMES)], under)
+                                  outputs[:, out:out + len(kernel.OUTPUT_NAMES)],
+                                  functools.partial(road_module.hermite, self.roads[i],
+                                                    c.contact_positions(time), slope=False))
             columns.update({prefix + name: v for name, v in own.items()})
             modal += static_modal(self.bridge, x, c.static_contact_forces())
             v = self.scenario.vehicles[i]
@@ -426,13 +425,14 @@ class Traffic:
                                  contact=self.scenario.run.contact))
         columns.update(bridge_columns(self.bridge, self.output_x, states[:, nv:nq],
                                       states[:, nq + nv:], accelerations[:, nv:],
-                                      static_outputs(self.bridge, self.output_x, modal, 0,
-                                                     self.probes),
-                                      static_outputs(self.bridge, self.output_x, modal, 2)))
+                                      functools.partial(static_outputs, self.bridge,
+                                                        self.output_x, modal, 0, self.probes),
+                                      functools.partial(static_outputs, self.bridge,
+                                                        self.output_x, modal, 2)))
         meta = dict(model="traffic", title=f"{len(vehicles)} vehicles",
                     **bridge_meta(self.bridge, self.output_x, self.scenario.run.dt),
                     vehicles=vehicles, contact=self.scenario.run.contact,
-                    scenario_toml=dumps(self.scenario))
+                    scenario_toml=scenario_text(self.scenario))
         return Result(columns, meta)
 
 

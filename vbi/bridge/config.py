@@ -56,11 +56,21 @@ def sine_frequency_limit(section) -> float | None:
     built); None for another bridge. A run whose RK4 step cannot follow this mode alone is
     refused before its mode tables are made (vbi.crossing)."""
     try:
-        v = dict(_key(section))
+        return _sine_frequency_limit(_key(section))
+    except InputError:
+        return None  # reported when the bridge is built
+
+
+@functools.lru_cache(maxsize=64)
+def _sine_frequency_limit(key: tuple) -> float | None:
+    """sine_frequency_limit of a checked section key (once per key: a study's realisations
+    share it)."""
+    v = dict(key)
+    try:
         spans, length = _spans(v)
-        plain = (len(spans) == 1 and all(s.kind == "pinned" for s in _supports(v, spans))
-                 and not _springs(v, length) and _sections(v, length).is_uniform)
         sections = _sections(v, length)
+        plain = (len(spans) == 1 and all(s.kind == "pinned" for s in _supports(v, spans))
+                 and not _springs(v, length) and sections.is_uniform)
     except InputError:
         return None  # reported when the bridge is built
     n = v["modes"]
@@ -86,10 +96,20 @@ def output_positions(section, bridge: ModalBridge) -> np.ndarray:
 
 # ---- reading and checking ---------------------------------------------------------
 
-def _get(section, name):
+def _given(section) -> Mapping:
+    """The values a section gives, by field name: a dict, or a params.Section's values."""
+    if isinstance(section, dict):
+        return section
+    values = getattr(section, "_values", None)
+    if isinstance(values, dict):
+        return values
     if isinstance(section, Mapping):
-        return section.get(name, DEFAULTS[name])
-    return getattr(section, name, DEFAULTS[name])
+        return section
+    return {name: getattr(section, name) for name in DEFAULTS if hasattr(section, name)}
+
+
+def _get(section, name):
+    return _given(section).get(name, DEFAULTS[name])
 
 
 def _number(name, value, rule="finite") -> float:
@@ -132,7 +152,8 @@ def _tables(name, value) -> list[dict]:
 
 def _key(section) -> tuple:
     """The section's values, checked for type, as a hashable tuple."""
-    values = {name: _get(section, name) for name in DEFAULTS}
+    given = _given(section)
+    values = {name: given.get(name, default) for name, default in DEFAULTS.items()}
     for name in ("spans", "supports", "outputs"):
         values[name] = tuple(_list(name, values[name]))
     for name in _TABLE_KEYS:
