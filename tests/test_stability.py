@@ -16,7 +16,7 @@ import re
 import numpy as np
 import pytest
 
-from vbi import Scenario, crossing
+from vbi import Scenario, crossing, stability
 from vbi.crossing import Crossing
 from vbi.errors import InputError, SimulationError
 
@@ -139,3 +139,19 @@ def test_a_step_too_large_for_the_highest_sine_mode_is_refused_before_the_tables
         f"run.dt: 0.001 s is too large for RK4's stability: bridge mode 5000 alone is at "
         f"{omega / (2 * math.pi):.4g} Hz; allowed: run.dt <= ")
     assert RK4_EXTENT / omega == pytest.approx(8.759e-8, rel=1e-3)
+
+
+def test_the_half_disk_taken_at_once_lies_in_rk4s_stability_region():
+    """stable() answers at once for r dt <= HALF_DISK: |R(z)| <= 1 on the half-disk's
+    boundary, the imaginary axis (|R(iy)|^2 = 1 - y^6/72 + y^8/576) and the arc, densely
+    sampled, and a little beyond it the region ends (the constant is not loose)."""
+    y = np.linspace(0.0, stability.HALF_DISK, 20001)
+    assert stability.rk4_amplification(1j * y).max() <= 1.0 + 1e-15
+    angle = np.linspace(np.pi / 2, np.pi, 20001)
+    arc = stability.HALF_DISK * np.exp(1j * angle)
+    assert stability.rk4_amplification(arc).max() <= 1.0
+    assert stability.rk4_amplification(2.7 * np.exp(1j * angle)).max() > 1.0
+    # the boundary sampling agrees with the half-disk wherever both apply
+    for r in np.linspace(0.1, stability.HALF_DISK, 25):
+        for c in (0.0, 0.3 * r, r):
+            assert stability.rk4_amplification(stability._boundary(r, c)).max() <= 1 + 1e-12

@@ -60,8 +60,17 @@ def _boundary(r: float, c: float) -> np.ndarray:
 RK4_EXTENT = 2.9
 
 
+#: RK4's region holds the half-disk {|z| <= HALF_DISK, Re z <= 0}: |R| <= 1 on its
+#: boundary (on the imaginary axis up to 2 sqrt(2); on the left half-plane the region's
+#: boundary lies at |z| >= 2.61), so inside it (maximum modulus); tests/test_stability.py
+HALF_DISK = 2.5
+
+
 def stable(dt: float, r: float, c: float) -> bool:
-    """RK4 with step dt is stable for every eigenvalue in {|z| <= r, -c <= Re z <= 0}."""
+    """RK4 with step dt is stable for every eigenvalue in {|z| <= r, -c <= Re z <= 0}: at
+    once when r dt <= HALF_DISK, else by |R| on the set's boundary."""
+    if r * dt <= HALF_DISK:
+        return True
     return bool(rk4_amplification(_boundary(r * dt, c * dt)).max() <= 1 + 1e-12)
 
 
