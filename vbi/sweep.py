@@ -105,16 +105,18 @@ def _described(values: dict, error: InputError) -> InputError:
 
 
 def prepare_chunk(study, chunk: int, threads: int):
-    """(rows of axis values, Crossings) of one chunk's cases, each validated as a single run,
-    from the fingerprinted input files (InputError naming one that changed)."""
+    """(rows of axis values, batch.Cases) of one chunk's cases, each validated as a single
+    run, from the fingerprinted input files (InputError naming one that changed); a Case
+    holds its initial state, so all of a case's set-up is done here (in the thread that
+    prepares the next chunk while the batched kernel integrates this one)."""
     from . import batch
 
     study.check_inputs()
     cases = study.chunk_cases(chunk)
     rows, scenarios = zip(*(study.case(i) for i in cases), strict=True)
     try:
-        return rows, batch.prepare(list(scenarios), threads,
-                                   [study.configuration_of(i) for i in cases])
+        return rows, batch.cases_of(batch.prepare(list(scenarios), threads,
+                                                  [study.configuration_of(i) for i in cases]))
     except InputError:  # name the first case that fails
         for row, scenario in zip(rows, scenarios, strict=True):
             try:
