@@ -120,7 +120,7 @@ def vehicle_columns(kernel, positions, rates, accelerations, outputs, road_under
         columns[f"{name}_ddot"] = accelerations[:, j]
     for j, name in enumerate(kernel.OUTPUT_NAMES):
         columns[name] = outputs[:, j] + 0.0  # a flying tyre's 0 * (negative) is 0, not -0
-    under = functools.cache(road_under)
+    under = _once(road_under)
     for k in range(kernel.N_CONTACTS):  # r(xi_k): the profile under contact k
         columns[f"road_{k + 1}"] = functools.partial(_column_of, under, k)
     forces = [columns[n] for n, tyre in zip(kernel.CONTACT_FORCES, kernel.TYRES, strict=True)
@@ -128,6 +128,18 @@ def vehicle_columns(kernel, positions, rates, accelerations, outputs, road_under
     if forces:
         columns["contact_loss"] = lambda: np.any([f < 0 for f in forces], axis=0) * 1.0
     return columns
+
+
+def _once(make):
+    """A function of no arguments that returns make(), made at its first call and kept."""
+    kept = []
+
+    def value():
+        if not kept:
+            kept.append(make())
+        return kept[0]
+
+    return value
 
 
 def _column_of(table, k: int) -> np.ndarray:
@@ -145,8 +157,7 @@ def bridge_columns(bridge, output_x, q, q_dot, q_ddot, static_deflection,
         columns[f"q_{j + 1}"] = q[:, j]
         columns[f"q_{j + 1}_dot"] = q_dot[:, j]
         columns[f"q_{j + 1}_ddot"] = q_ddot[:, j]
-    static_deflection, static_moment = (functools.cache(static_deflection),
-                                        functools.cache(static_moment))
+    static_deflection, static_moment = _once(static_deflection), _once(static_moment)
     for o, (x, name) in enumerate(zip(output_x, output_names(output_x), strict=True)):
         at = [x]
         columns[f"deflection_{name}"] = functools.partial(_at, bridge.deflection, at, q)
@@ -236,8 +247,8 @@ class Result:
         from .road import hermite
 
         nv, nq = kernel.N_VEHICLE, kernel.N_VEHICLE + crossing.n_modes
-        xi = functools.cache(lambda: crossing.contact_positions(time))
-        static = functools.cache(lambda: crossing.static_coordinates(xi()))
+        xi = _once(lambda: crossing.contact_positions(time))
+        static = _once(lambda: crossing.static_coordinates(xi()))
         vehicle = vehicle_columns(kernel, states[:, :nv], states[:, nq:nq + nv],
                                   accelerations[:, :nv], outputs,
                                   lambda: hermite(crossing.road, xi(), slope=False))
