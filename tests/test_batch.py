@@ -149,3 +149,57 @@ def test_non_finite_state_raises_simulation_error(crossings):
     with pytest.raises(SimulationError, match="non-finite at step 1"):
         batch.integrate(crossing.kernel, arguments)
     assert np.isnan(arguments[-2]).all()
+
+
+def per_step_static_peaks(case):
+    """The peak static deflection at each output point as crossing_metrics computed it
+    step by step before it skipped the contacts off the bridge: shape_at at every
+    contact, times its flag, every mode's load summed over all contacts (Python floats:
+    the same IEEE operations in the same order)."""
+    kernel = case.module
+    n = case.state0.size
+    n_modes = n // 2 - kernel.N_VEHICLE
+    contacts = kernel.N_CONTACTS
+    smooth = np.zeros(6)
+    smooth[1] = 1.0
+    static = np.empty(len(kernel.OUTPUT_NAMES))
+    kernel.outputs(0.0, np.zeros(n), case.params, case.bridge, smooth, np.zeros(contacts),
+                   np.ones(contacts), static)
+    probes = case.probes.reshape(-1, n_modes)
+    omega2 = case.bridge[kernel.HEADER:kernel.HEADER + n_modes]
+    phi, dphi = np.empty(n_modes), np.empty(n_modes)
+    peaks = [0.0] * len(probes)
+    for t in case.time:
+        rows = []
+        for k in range(contacts):
+            xi = kernel.contact_position(t, case.params, k)
+            on = 1.0 if 0.0 < xi < case.bridge[0] else 0.0
+            kernel.shape_at(xi, case.bridge, phi, dphi)
+            rows.append([float(p) * on for p in phi])
+        for o, probe in enumerate(probes):
+            y = 0.0
+            for j in range(n_modes):
+                load = 0.0
+                for k in range(contacts):
+                    load += float(static[k]) * rows[k][j]
+                y -= float(probe[j]) * load / float(omega2[j])
+            peaks[o] = max(peaks[o], abs(y))
+    return peaks
+
+
+@pytest.mark.parametrize("overrides", [
+    {},  # sine modes, the approach and run-out off the bridge
+    {"bridge.spans": [30.0, 40.0, 30.0], "road.class": "B"},  # table modes, 3 output points
+    {"bridge.L": 4.0, "bridge.modes": 1, "vehicle.speed_kmh": 108.0},  # under one window
+])
+def test_static_peak_is_the_per_step_sum_over_all_contacts_bit_for_bit(overrides):
+    case = batch.Case.of(Crossing(Scenario().replace(**overrides)))
+    kernel = case.module
+    packed = batch.pack([case])
+    metrics = batch.integrate(kernel, packed)[0]
+    names = kernel.batch_metric_names(batch._weighted(kernel), case.n_probes)
+    expected = per_step_static_peaks(case)
+    assert len(expected) == case.n_probes
+    for o, value in enumerate(expected, start=1):
+        assert value > 0.0
+        assert metrics[names.index(f"deflection_{o}_static_peak")] == value, o
