@@ -1,4 +1,4 @@
-# vbi-generated: sha256=27bb8133ecbd68a444b941d259a08303e4172e854ddbe85695af804856eda3c1
+# vbi-generated: sha256=221fab3d36ac3efa5bfab592f8c6f2bb1adebf13cdbdc19dbdaf5eaf35c60e27
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -69,7 +69,7 @@ FASTMATH = set()
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "27bb8133ecbd68a444b941d259a08303e4172e854ddbe85695af804856eda3c1"
+INPUT_HASH = "221fab3d36ac3efa5bfab592f8c6f2bb1adebf13cdbdc19dbdaf5eaf35c60e27"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -1448,11 +1448,9 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
             numpy.ones(N_CONTACTS), static)
     phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
     on = numpy.empty(N_CONTACTS, dtype=numpy.int64)
     loads = numpy.empty(n_modes)
-    L = bridge[0]
-    sine = bridge[2] == 0.0
-    amplitude = bridge[3]
     # running metrics
     peak = numpy.zeros(N_VEHICLE)
     square = numpy.zeros(N_VEHICLE)
@@ -1509,32 +1507,15 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 deflection_peak[o] = max(deflection_peak[o], abs(y))
             # the static deflection from the contacts on the bridge only: one off it adds
             # static[k] * (+-0) to each mode's load, which changes no sum (the loads start
-            # at +0); with none on it, y_static = +-0 leaves the peaks as they are. The
-            # shapes as shape_at computes them (the same operations), phi only.
+            # at +0); with none on it, y_static = +-0 leaves the peaks as they are.
             t = time[start + r]
             n_on = 0
             for k in range(N_CONTACTS):
                 xi = contact_position(t, params, k)
-                if 0.0 < xi < L:
+                if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    if sine:
-                        angle = numpy.pi * xi / L
-                        s1 = numpy.sin(angle)
-                        c1 = numpy.cos(angle)
-                        s_j = s1
-                        c_j = c1
-                        for j in range(n_modes):
-                            phi[k, j] = amplitude * s_j
-                            s_j, c_j = s_j * c1 + c_j * s1, c_j * c1 - s_j * s1
-                    else:
-                        a0, h00, h10, h01, h11, _, _, _, _ = _table_weights(xi, bridge)
-                        a1 = a0 + n_all
-                        b0 = a0 + 2 * n_all
-                        b1 = b0 + n_all
-                        for j in range(n_modes):
-                            phi[k, j] = (h00 * bridge[a0 + j] + h10 * bridge[a1 + j]
-                                         + h01 * bridge[b0 + j] + h11 * bridge[b1 + j])
+                    shape_at(xi, bridge, phi[k], dphi[k])
             if n_on == 0:
                 continue
             for j in range(n_modes):

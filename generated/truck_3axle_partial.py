@@ -1,4 +1,4 @@
-# vbi-generated: sha256=b34e005476d3f0fbdae5ca4bffdc996bb56fbf8f3bce12c02c3254c5eb5aca09
+# vbi-generated: sha256=d989eb869187b17a385cf5100c07d3eec547f43bd875521ad6dcd7ce49413a2c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -78,7 +78,7 @@ FASTMATH = set()
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "b34e005476d3f0fbdae5ca4bffdc996bb56fbf8f3bce12c02c3254c5eb5aca09"
+INPUT_HASH = "d989eb869187b17a385cf5100c07d3eec547f43bd875521ad6dcd7ce49413a2c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
@@ -2179,11 +2179,9 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
             numpy.ones(N_CONTACTS), static)
     phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
     on = numpy.empty(N_CONTACTS, dtype=numpy.int64)
     loads = numpy.empty(n_modes)
-    L = bridge[0]
-    sine = bridge[2] == 0.0
-    amplitude = bridge[3]
     # running metrics
     peak = numpy.zeros(N_VEHICLE)
     square = numpy.zeros(N_VEHICLE)
@@ -2240,32 +2238,15 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 deflection_peak[o] = max(deflection_peak[o], abs(y))
             # the static deflection from the contacts on the bridge only: one off it adds
             # static[k] * (+-0) to each mode's load, which changes no sum (the loads start
-            # at +0); with none on it, y_static = +-0 leaves the peaks as they are. The
-            # shapes as shape_at computes them (the same operations), phi only.
+            # at +0); with none on it, y_static = +-0 leaves the peaks as they are.
             t = time[start + r]
             n_on = 0
             for k in range(N_CONTACTS):
                 xi = contact_position(t, params, k)
-                if 0.0 < xi < L:
+                if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    if sine:
-                        angle = numpy.pi * xi / L
-                        s1 = numpy.sin(angle)
-                        c1 = numpy.cos(angle)
-                        s_j = s1
-                        c_j = c1
-                        for j in range(n_modes):
-                            phi[k, j] = amplitude * s_j
-                            s_j, c_j = s_j * c1 + c_j * s1, c_j * c1 - s_j * s1
-                    else:
-                        a0, h00, h10, h01, h11, _, _, _, _ = _table_weights(xi, bridge)
-                        a1 = a0 + n_all
-                        b0 = a0 + 2 * n_all
-                        b1 = b0 + n_all
-                        for j in range(n_modes):
-                            phi[k, j] = (h00 * bridge[a0 + j] + h10 * bridge[a1 + j]
-                                         + h01 * bridge[b0 + j] + h11 * bridge[b1 + j])
+                    shape_at(xi, bridge, phi[k], dphi[k])
             if n_on == 0:
                 continue
             for j in range(n_modes):
