@@ -266,7 +266,7 @@ def crossing_parts():
         "time grid": (motion, "step_grid"),
         "stability check (bound over the crossing)": (crossing, "_check_stability"),
         "initial state (static equilibrium)": (crossing, "initial_state"),
-        "kernel rk4 inside run (fresh histories)": (crossing_module, "call_logged"),
+        "kernel rk4 inside run (fresh histories)": (crossing_module, "rk4"),
         "Result (columns, metadata)": (Result, "from_kernel"),
     }
 

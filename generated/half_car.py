@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e35448ea15ac2674c890a2edbbc13bb9cbeceab6b780a46872c94590a2e5fe0e
+# vbi-generated: sha256=8aabef7bde7d7148002be090c0fbad4b785c92a9b068682fac2ec3ce8c808327
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -60,7 +60,8 @@ Surface velocity: total derivative, eq. (10).
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop, bonded or unilateral tyres),
+Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
+rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
 contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
 metrics only) over crossing_metrics.
 """
@@ -85,7 +86,7 @@ FASTMATH = set()
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "e35448ea15ac2674c890a2edbbc13bb9cbeceab6b780a46872c94590a2e5fe0e"
+INPUT_HASH = "8aabef7bde7d7148002be090c0fbad4b785c92a9b068682fac2ec3ce8c808327"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -724,6 +725,16 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _any_airborne(contact):
+    """True if a tyre is off the road (gamma_k != 1 for some contact k): a bool, never a
+    literal, so the functions it is passed to are compiled for one type of it."""
+    for k in range(N_CONTACTS):
+        if contact[k] != 1.0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -735,9 +746,7 @@ def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, bridge, phi, dphi)
-    airborne = False
-    for k in range(N_CONTACTS):
-        airborne = airborne or contact[k] != 1.0
+    airborne = _any_airborne(contact)
     _evaluate(t, state, params, _constants(params), bridge, road, flags, contact, airborne,
               dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
@@ -854,12 +863,12 @@ def rk4(time, state0, params, bridge, road, limits, unilateral, contact, events,
     Returns -1; the index of the first step whose state is past its limits or not finite;
     or -2 if more switches occur than `events` holds or MAX_SWITCHES_PER_STEP in one step.
 
-    Bonded tyres run the fused loop (_rk4_fused: one pass over the modes per stage); tyres
-    that can fly, and masses riding on the beam, the general one (_rk4_general): the same
-    equations, the same classical RK4.
+    Bonded tyres run the fused loop (rk4_bonded: one pass over the modes per stage); tyres
+    that can fly the general one (_rk4_general): the same equations, the same classical
+    RK4.
     """
     if not unilateral and contact.min() == 1.0:
-        return _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations,
+        return rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations,
                           outputs)
     return _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact,
                         events, states, accelerations, outputs)
@@ -917,9 +926,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
             contact_flags(t + 0.5 * dt, params, bridge, flags)
             contact_shapes(t + 0.5 * dt, params, bridge, phi_mid, dphi_mid)
             contact_shapes(t + dt, params, bridge, phi_end, dphi_end)
-        airborne = False
-        for k in range(N_CONTACTS):
-            airborne = airborne or contact[k] != 1.0
+        airborne = _any_airborne(contact)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -990,9 +997,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
                 n_events += 1
                 switched[first] = max(abs(outputs[s, first]), 1.0)
                 contact[first] = 0.0 if contact[first] == 1.0 else 1.0
-                airborne = False
-                for k in range(N_CONTACTS):
-                    airborne = airborne or contact[k] != 1.0
+                airborne = _any_airborne(contact)
                 start, rest = start + h, rest - h
                 contact_shapes(start, params, bridge,
                                work[0, :N_CONTACTS * n_modes].reshape((N_CONTACTS, n_modes)),
@@ -1298,8 +1303,10 @@ def _table_blocks(xi, bridge, n_modes, shapes, row, k):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations, outputs):
-    """rk4 with every tyre on the road, fused: per stage the vehicle's equations once, then
+def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations, outputs):
+    """rk4 with every tyre on the road (bonded, not unilateral), fused: what rk4 runs then,
+    callable on its own (it compiles in about half the time of rk4, which compiles its
+    general loop for flying tyres too). Per stage the vehicle's equations once, then
     ONE pass over the modes that computes each mode's acceleration, its RK4 increment, its
     state at the next stage and its share of the next stage's contact sums. The same
     equations as _evaluate (the same generated terms).
@@ -1439,84 +1446,34 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         road_start_2 = road_end_2
         road_slope_start_2 = road_slope_end_2
         u_dot_start = v + a * t
-        if s == n_steps:  # the grid's last row: its accelerations and outputs, no step
-            u_dot = u_dot_start
-            r_1 = road_start_1
-            dr_1 = road_slope_start_1
-            r_2 = road_start_2
-            dr_2 = road_slope_start_2
-            term_6 = k_s1*y_s1
-            term_7 = c_s1*y_s1_dot
-            term_8 = c_s2*y_s2_dot + k_s2*y_s2
-            term_17 = k_t1*r_1
-            term_18 = Lambda_1*c_t1
-            term_19 = dr_1*u_dot
-            term_20 = slope_1*u_dot
-            term_21 = k_t2*r_2
-            term_22 = Lambda_2*c_t2
-            term_23 = dr_2*u_dot
-            term_24 = slope_2*u_dot
-            term_25 = Lambda_1**2
-            term_26 = c_t1*term_25
-            term_30 = Lambda_2**2
-            term_31 = c_t2*term_30
-            vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_2*theta + term_5*theta_dot + term_6 + term_7 + term_8 + y_a*(-k1 - k2 - k_s1 - k_s2) + y_a_dot*(-c1 - c2 - c_s1 - c_s2))/m_a
-            vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_s1 - term_10*y_t2 - term_11*y_s2_dot - term_12*y_s2 + term_2*y_a + term_3*y_t1_dot + term_4*y_s1_dot + term_5*y_a_dot - term_9*y_t2_dot + theta*(-k1*term_13 - k2*term_14 - k_s1*term_15 - k_s2*term_16) + theta_dot*(-c1*term_13 - c2*term_14 - c_s1*term_15 - c_s2*term_16))/J
-            vehicle_acceleration_2 = (c_s1*y_a_dot + k_s1*y_a + term_1*theta + term_4*theta_dot - term_6 - term_7)/m_s1
-            vehicle_acceleration_3 = (c_s2*y_a_dot + k_s2*y_a - term_11*theta_dot - term_12*theta - term_8)/m_s2
-            vehicle_acceleration_4 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_19 + k1*y_a + term_0*theta + term_17 + term_18*term_20 + term_18*velocity_1 + term_3*theta_dot + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-            vehicle_acceleration_5 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_23 + k2*y_a - term_10*theta + term_21 + term_22*term_24 + term_22*velocity_2 - term_9*theta_dot + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-            contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_17 - Lambda_1*term_29*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_27 - term_28) - deflection_1*k_t1*term_25 - term_18*term_19 - term_20*term_26 - term_26*velocity_1
-            contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_21 - Lambda_2*term_29*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_27 + term_28) - deflection_2*k_t2*term_30 - term_22*term_23 - term_24*term_31 - term_31*velocity_2
-            accelerations[s, 0] = vehicle_acceleration_0
-            accelerations[s, 1] = vehicle_acceleration_1
-            accelerations[s, 2] = vehicle_acceleration_2
-            accelerations[s, 3] = vehicle_acceleration_3
-            accelerations[s, 4] = vehicle_acceleration_4
-            accelerations[s, 5] = vehicle_acceleration_5
-            # outputs at time[s]
-            out_term_0 = Lambda_1*c_t1
-            out_term_4 = Lambda_2*c_t2
-            outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_3*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_1 - out_term_2))
-            outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_3*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_1 + out_term_2) + out_term_4*slope_2*u_dot + out_term_4*velocity_2)
-
-            for j in range(n_modes):
-                q_i = xq[j]
-                q_i_dot = xqd[j]
-                omega2_i = omega2[j]
-                damping_i = damping[j]
-                phi_1 = shapes[first + 0, j]
-                dphi_1 = shapes[first + 2, j]
-                phi_2 = shapes[first + 1, j]
-                dphi_2 = shapes[first + 3, j]
-                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            break
-        t_end = time[s + 1]
-        dt = t_end - t
-        half = 0.5 * dt
-        sixth = dt / 6.0
-        t_mid = t + half
-        u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
-        u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
-        u_dot_mid = v + a * t_mid
-        u_dot_end = v + a * t_end
-        # flags at the step's midpoint; road and shapes at its middle and end
-        xi = u_mid + b1
-        Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_1, road_slope_mid_1 = road_at(road, xi)
-        road_end_1, road_slope_end_1 = road_at(road, u_end + b1)
-        xi = u_mid + -b2
-        Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_2, road_slope_mid_2 = road_at(road, xi)
-        road_end_2, road_slope_end_2 = road_at(road, u_end + -b2)
-        if sine:
-            _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
-        else:
-            _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
-            _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
-            _table_blocks(u_mid + -b2, bridge, n_modes, shapes, middle, 1)
-            _table_blocks(u_end + -b2, bridge, n_modes, shapes, final, 1)
-        # stage 1 at t (with the outputs and accelerations of time[s])
+        if s < n_steps:  # the step's set-up (the grid's last row has no step)
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            # flags at the step's midpoint; road and shapes at its middle and end
+            xi = u_mid + b1
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = road_at(road, xi)
+            road_end_1, road_slope_end_1 = road_at(road, u_end + b1)
+            xi = u_mid + -b2
+            Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_2, road_slope_mid_2 = road_at(road, xi)
+            road_end_2, road_slope_end_2 = road_at(road, u_end + -b2)
+            if sine:
+                _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
+                _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
+                _table_blocks(u_mid + -b2, bridge, n_modes, shapes, middle, 1)
+                _table_blocks(u_end + -b2, bridge, n_modes, shapes, final, 1)
+        # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
+        # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
@@ -1557,6 +1514,18 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_3*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_1 - out_term_2))
         outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_3*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_1 + out_term_2) + out_term_4*slope_2*u_dot + out_term_4*velocity_2)
 
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = xq[j]
+                q_i_dot = xqd[j]
+                omega2_i = omega2[j]
+                damping_i = damping[j]
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 2, j]
+                phi_2 = shapes[first + 1, j]
+                dphi_2 = shapes[first + 3, j]
+                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            break
         increment_0 = y_a_dot
         increment_rate_0 = vehicle_acceleration_0
         y_a = start_0 + half * y_a_dot

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=3f7615bdef4024663ce2a740a90bbe8c457bccbc872648c14e9ea840b87470f6
+# vbi-generated: sha256=d27e479ee09fa9856cf3925ed4a449a19e1556800091436787c44bab7e56f354
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -52,7 +52,8 @@ Surface velocity: total derivative, eq. (10).
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop, bonded or unilateral tyres),
+Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
+rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
 contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
 metrics only) over crossing_metrics.
 """
@@ -77,7 +78,7 @@ FASTMATH = set()
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "3f7615bdef4024663ce2a740a90bbe8c457bccbc872648c14e9ea840b87470f6"
+INPUT_HASH = "d27e479ee09fa9856cf3925ed4a449a19e1556800091436787c44bab7e56f354"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2
@@ -631,6 +632,16 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _any_airborne(contact):
+    """True if a tyre is off the road (gamma_k != 1 for some contact k): a bool, never a
+    literal, so the functions it is passed to are compiled for one type of it."""
+    for k in range(N_CONTACTS):
+        if contact[k] != 1.0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -642,9 +653,7 @@ def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, bridge, phi, dphi)
-    airborne = False
-    for k in range(N_CONTACTS):
-        airborne = airborne or contact[k] != 1.0
+    airborne = _any_airborne(contact)
     _evaluate(t, state, params, _constants(params), bridge, road, flags, contact, airborne,
               dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
@@ -761,12 +770,12 @@ def rk4(time, state0, params, bridge, road, limits, unilateral, contact, events,
     Returns -1; the index of the first step whose state is past its limits or not finite;
     or -2 if more switches occur than `events` holds or MAX_SWITCHES_PER_STEP in one step.
 
-    Bonded tyres run the fused loop (_rk4_fused: one pass over the modes per stage); tyres
-    that can fly, and masses riding on the beam, the general one (_rk4_general): the same
-    equations, the same classical RK4.
+    Bonded tyres run the fused loop (rk4_bonded: one pass over the modes per stage); tyres
+    that can fly the general one (_rk4_general): the same equations, the same classical
+    RK4.
     """
     if not unilateral and contact.min() == 1.0:
-        return _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations,
+        return rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations,
                           outputs)
     return _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact,
                         events, states, accelerations, outputs)
@@ -824,9 +833,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
             contact_flags(t + 0.5 * dt, params, bridge, flags)
             contact_shapes(t + 0.5 * dt, params, bridge, phi_mid, dphi_mid)
             contact_shapes(t + dt, params, bridge, phi_end, dphi_end)
-        airborne = False
-        for k in range(N_CONTACTS):
-            airborne = airborne or contact[k] != 1.0
+        airborne = _any_airborne(contact)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -897,9 +904,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
                 n_events += 1
                 switched[first] = max(abs(outputs[s, first]), 1.0)
                 contact[first] = 0.0 if contact[first] == 1.0 else 1.0
-                airborne = False
-                for k in range(N_CONTACTS):
-                    airborne = airborne or contact[k] != 1.0
+                airborne = _any_airborne(contact)
                 start, rest = start + h, rest - h
                 contact_shapes(start, params, bridge,
                                work[0, :N_CONTACTS * n_modes].reshape((N_CONTACTS, n_modes)),
@@ -1205,8 +1210,10 @@ def _table_blocks(xi, bridge, n_modes, shapes, row, k):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations, outputs):
-    """rk4 with every tyre on the road, fused: per stage the vehicle's equations once, then
+def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations, outputs):
+    """rk4 with every tyre on the road (bonded, not unilateral), fused: what rk4 runs then,
+    callable on its own (it compiles in about half the time of rk4, which compiles its
+    general loop for flying tyres too). Per stage the vehicle's equations once, then
     ONE pass over the modes that computes each mode's acceleration, its RK4 increment, its
     state at the next stage and its share of the next stage's contact sums. The same
     equations as _evaluate (the same generated terms).
@@ -1334,77 +1341,34 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         road_start_2 = road_end_2
         road_slope_start_2 = road_slope_end_2
         u_dot_start = v + a * t
-        if s == n_steps:  # the grid's last row: its accelerations and outputs, no step
-            u_dot = u_dot_start
-            r_1 = road_start_1
-            dr_1 = road_slope_start_1
-            r_2 = road_start_2
-            dr_2 = road_slope_start_2
-            term_8 = k_t1*r_1
-            term_9 = Lambda_1*c_t1
-            term_10 = dr_1*u_dot
-            term_11 = slope_1*u_dot
-            term_12 = k_t2*r_2
-            term_13 = Lambda_2*c_t2
-            term_14 = dr_2*u_dot
-            term_15 = slope_2*u_dot
-            term_16 = Lambda_1**2
-            term_17 = c_t1*term_16
-            term_19 = Lambda_2**2
-            term_20 = c_t2*term_19
-            vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_1*theta + term_3*theta_dot + y_a*(-k1 - k2) + y_a_dot*(-c1 - c2))/m_a
-            vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_a + term_2*y_t1_dot + term_3*y_a_dot - term_4*y_t2_dot - term_5*y_t2 + theta*(-k1*term_6 - k2*term_7) + theta_dot*(-c1*term_6 - c2*term_7))/J
-            vehicle_acceleration_2 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_10 + k1*y_a + term_0*theta + term_11*term_9 + term_2*theta_dot + term_8 + term_9*velocity_1 + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-            vehicle_acceleration_3 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_14 + k2*y_a + term_12 + term_13*term_15 + term_13*velocity_2 - term_4*theta_dot - term_5*theta + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-            contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_18*(b1*m_t1 + b2*m_a + b2*m_t1) - Lambda_1*term_8 - deflection_1*k_t1*term_16 - term_10*term_9 - term_11*term_17 - term_17*velocity_1
-            contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_12 - Lambda_2*term_18*(b1*m_a + b1*m_t2 + b2*m_t2) - deflection_2*k_t2*term_19 - term_13*term_14 - term_15*term_20 - term_20*velocity_2
-            accelerations[s, 0] = vehicle_acceleration_0
-            accelerations[s, 1] = vehicle_acceleration_1
-            accelerations[s, 2] = vehicle_acceleration_2
-            accelerations[s, 3] = vehicle_acceleration_3
-            # outputs at time[s]
-            out_term_0 = Lambda_1*c_t1
-            out_term_2 = Lambda_2*c_t2
-            outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_1*(b1*m_t1 + b2*m_a + b2*m_t1))
-            outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_1*(b1*m_a + b1*m_t2 + b2*m_t2) + out_term_2*slope_2*u_dot + out_term_2*velocity_2)
-
-            for j in range(n_modes):
-                q_i = xq[j]
-                q_i_dot = xqd[j]
-                omega2_i = omega2[j]
-                damping_i = damping[j]
-                phi_1 = shapes[first + 0, j]
-                dphi_1 = shapes[first + 2, j]
-                phi_2 = shapes[first + 1, j]
-                dphi_2 = shapes[first + 3, j]
-                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            break
-        t_end = time[s + 1]
-        dt = t_end - t
-        half = 0.5 * dt
-        sixth = dt / 6.0
-        t_mid = t + half
-        u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
-        u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
-        u_dot_mid = v + a * t_mid
-        u_dot_end = v + a * t_end
-        # flags at the step's midpoint; road and shapes at its middle and end
-        xi = u_mid + b1
-        Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_1, road_slope_mid_1 = road_at(road, xi)
-        road_end_1, road_slope_end_1 = road_at(road, u_end + b1)
-        xi = u_mid + -b2
-        Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_2, road_slope_mid_2 = road_at(road, xi)
-        road_end_2, road_slope_end_2 = road_at(road, u_end + -b2)
-        if sine:
-            _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
-        else:
-            _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
-            _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
-            _table_blocks(u_mid + -b2, bridge, n_modes, shapes, middle, 1)
-            _table_blocks(u_end + -b2, bridge, n_modes, shapes, final, 1)
-        # stage 1 at t (with the outputs and accelerations of time[s])
+        if s < n_steps:  # the step's set-up (the grid's last row has no step)
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            # flags at the step's midpoint; road and shapes at its middle and end
+            xi = u_mid + b1
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = road_at(road, xi)
+            road_end_1, road_slope_end_1 = road_at(road, u_end + b1)
+            xi = u_mid + -b2
+            Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_2, road_slope_mid_2 = road_at(road, xi)
+            road_end_2, road_slope_end_2 = road_at(road, u_end + -b2)
+            if sine:
+                _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
+                _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
+                _table_blocks(u_mid + -b2, bridge, n_modes, shapes, middle, 1)
+                _table_blocks(u_end + -b2, bridge, n_modes, shapes, final, 1)
+        # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
+        # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
@@ -1438,6 +1402,18 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_1*(b1*m_t1 + b2*m_a + b2*m_t1))
         outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_1*(b1*m_a + b1*m_t2 + b2*m_t2) + out_term_2*slope_2*u_dot + out_term_2*velocity_2)
 
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = xq[j]
+                q_i_dot = xqd[j]
+                omega2_i = omega2[j]
+                damping_i = damping[j]
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 2, j]
+                phi_2 = shapes[first + 1, j]
+                dphi_2 = shapes[first + 3, j]
+                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            break
         increment_0 = y_a_dot
         increment_rate_0 = vehicle_acceleration_0
         y_a = start_0 + half * y_a_dot

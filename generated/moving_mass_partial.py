@@ -1,4 +1,4 @@
-# vbi-generated: sha256=0a347b76e1c3da858774c31cfb4747cf9e6e433e26a82fe305ca819cd1fded22
+# vbi-generated: sha256=5b0f424102bc286b36aa52d17a426ebe5e6d70ec2b13757001596324d44e5aac
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -39,7 +39,7 @@ Surface velocity: partial derivative only, App. A.5.
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop, bonded or unilateral tyres),
+Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
 contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
 metrics only) over crossing_metrics.
 """
@@ -58,7 +58,7 @@ FASTMATH = set()
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "0a347b76e1c3da858774c31cfb4747cf9e6e433e26a82fe305ca819cd1fded22"
+INPUT_HASH = "5b0f424102bc286b36aa52d17a426ebe5e6d70ec2b13757001596324d44e5aac"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -470,6 +470,16 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _any_airborne(contact):
+    """True if a tyre is off the road (gamma_k != 1 for some contact k): a bool, never a
+    literal, so the functions it is passed to are compiled for one type of it."""
+    for k in range(N_CONTACTS):
+        if contact[k] != 1.0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -481,9 +491,7 @@ def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, bridge, phi, dphi)
-    airborne = False
-    for k in range(N_CONTACTS):
-        airborne = airborne or contact[k] != 1.0
+    airborne = _any_airborne(contact)
     _evaluate(t, state, params, _constants(params), bridge, road, flags, contact, airborne,
               dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
@@ -600,9 +608,8 @@ def rk4(time, state0, params, bridge, road, limits, unilateral, contact, events,
     Returns -1; the index of the first step whose state is past its limits or not finite;
     or -2 if more switches occur than `events` holds or MAX_SWITCHES_PER_STEP in one step.
 
-    Bonded tyres run the fused loop (_rk4_fused: one pass over the modes per stage); tyres
-    that can fly, and masses riding on the beam, the general one (_rk4_general): the same
-    equations, the same classical RK4.
+    One loop, stage by stage (_rk4_general): this model has a mass riding on the beam or
+    the curvature under a contact, which the fused loop does not take.
     """
     return _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact,
                         events, states, accelerations, outputs)
@@ -660,9 +667,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
             contact_flags(t + 0.5 * dt, params, bridge, flags)
             contact_shapes(t + 0.5 * dt, params, bridge, phi_mid, dphi_mid)
             contact_shapes(t + dt, params, bridge, phi_end, dphi_end)
-        airborne = False
-        for k in range(N_CONTACTS):
-            airborne = airborne or contact[k] != 1.0
+        airborne = _any_airborne(contact)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -733,9 +738,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
                 n_events += 1
                 switched[first] = max(abs(outputs[s, first]), 1.0)
                 contact[first] = 0.0 if contact[first] == 1.0 else 1.0
-                airborne = False
-                for k in range(N_CONTACTS):
-                    airborne = airborne or contact[k] != 1.0
+                airborne = _any_airborne(contact)
                 start, rest = start + h, rest - h
                 contact_shapes(start, params, bridge,
                                work[0, :N_CONTACTS * n_modes].reshape((N_CONTACTS, n_modes)),

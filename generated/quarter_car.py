@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a08889b04fab6dcbed4ecfe73a9a226c33a73b45b078102a5dc4360d399eb74d
+# vbi-generated: sha256=4fb429dced76e9582157dd58f6b315296210a5d68d094241e3a5ff9748debf28
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -44,7 +44,8 @@ Surface velocity: total derivative, eq. (10).
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop, bonded or unilateral tyres),
+Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
+rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
 contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
 metrics only) over crossing_metrics.
 """
@@ -69,7 +70,7 @@ FASTMATH = set()
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "a08889b04fab6dcbed4ecfe73a9a226c33a73b45b078102a5dc4360d399eb74d"
+INPUT_HASH = "4fb429dced76e9582157dd58f6b315296210a5d68d094241e3a5ff9748debf28"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -508,6 +509,16 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _any_airborne(contact):
+    """True if a tyre is off the road (gamma_k != 1 for some contact k): a bool, never a
+    literal, so the functions it is passed to are compiled for one type of it."""
+    for k in range(N_CONTACTS):
+        if contact[k] != 1.0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -519,9 +530,7 @@ def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, bridge, phi, dphi)
-    airborne = False
-    for k in range(N_CONTACTS):
-        airborne = airborne or contact[k] != 1.0
+    airborne = _any_airborne(contact)
     _evaluate(t, state, params, _constants(params), bridge, road, flags, contact, airborne,
               dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
@@ -638,12 +647,12 @@ def rk4(time, state0, params, bridge, road, limits, unilateral, contact, events,
     Returns -1; the index of the first step whose state is past its limits or not finite;
     or -2 if more switches occur than `events` holds or MAX_SWITCHES_PER_STEP in one step.
 
-    Bonded tyres run the fused loop (_rk4_fused: one pass over the modes per stage); tyres
-    that can fly, and masses riding on the beam, the general one (_rk4_general): the same
-    equations, the same classical RK4.
+    Bonded tyres run the fused loop (rk4_bonded: one pass over the modes per stage); tyres
+    that can fly the general one (_rk4_general): the same equations, the same classical
+    RK4.
     """
     if not unilateral and contact.min() == 1.0:
-        return _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations,
+        return rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations,
                           outputs)
     return _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact,
                         events, states, accelerations, outputs)
@@ -701,9 +710,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
             contact_flags(t + 0.5 * dt, params, bridge, flags)
             contact_shapes(t + 0.5 * dt, params, bridge, phi_mid, dphi_mid)
             contact_shapes(t + dt, params, bridge, phi_end, dphi_end)
-        airborne = False
-        for k in range(N_CONTACTS):
-            airborne = airborne or contact[k] != 1.0
+        airborne = _any_airborne(contact)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -774,9 +781,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
                 n_events += 1
                 switched[first] = max(abs(outputs[s, first]), 1.0)
                 contact[first] = 0.0 if contact[first] == 1.0 else 1.0
-                airborne = False
-                for k in range(N_CONTACTS):
-                    airborne = airborne or contact[k] != 1.0
+                airborne = _any_airborne(contact)
                 start, rest = start + h, rest - h
                 contact_shapes(start, params, bridge,
                                work[0, :N_CONTACTS * n_modes].reshape((N_CONTACTS, n_modes)),
@@ -1048,8 +1053,10 @@ def _table_blocks(xi, bridge, n_modes, shapes, row, k):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations, outputs):
-    """rk4 with every tyre on the road, fused: per stage the vehicle's equations once, then
+def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations, outputs):
+    """rk4 with every tyre on the road (bonded, not unilateral), fused: what rk4 runs then,
+    callable on its own (it compiles in about half the time of rk4, which compiles its
+    general loop for flying tyres too). Per stage the vehicle's equations once, then
     ONE pass over the modes that computes each mode's acceleration, its RK4 increment, its
     state at the next stage and its share of the next stage's contact sums. The same
     equations as _evaluate (the same generated terms).
@@ -1147,55 +1154,28 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         road_start_1 = road_end_1
         road_slope_start_1 = road_slope_end_1
         u_dot_start = v + a * t
-        if s == n_steps:  # the grid's last row: its accelerations and outputs, no step
-            u_dot = u_dot_start
-            r_1 = road_start_1
-            dr_1 = road_slope_start_1
-            term_0 = c_s*y_a_dot + k_s*y_a
-            term_1 = k_t*r_1
-            term_2 = Lambda_1*c_t
-            term_3 = dr_1*u_dot
-            term_4 = slope_1*u_dot
-            term_5 = Lambda_1**2
-            term_6 = c_t*term_5
-            vehicle_acceleration_0 = (c_s*y_t_dot + k_s*y_t - term_0)/m_a
-            vehicle_acceleration_1 = (Lambda_1*deflection_1*k_t + c_t*term_3 + term_0 + term_1 + term_2*term_4 + term_2*velocity_1 + y_t*(-k_s - k_t) + y_t_dot*(-c_s - c_t))/m_t
-            contact_load_1 = Lambda_1*c_t*y_t_dot - Lambda_1*g*(m_a + m_t) + Lambda_1*k_t*y_t - Lambda_1*term_1 - deflection_1*k_t*term_5 - term_2*term_3 - term_4*term_6 - term_6*velocity_1
-            accelerations[s, 0] = vehicle_acceleration_0
-            accelerations[s, 1] = vehicle_acceleration_1
-            # outputs at time[s]
-            out_term_0 = Lambda_1*c_t
-            outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot - c_t*y_t_dot + g*(m_a + m_t) + k_t*r_1 - k_t*y_t + out_term_0*slope_1*u_dot + out_term_0*velocity_1)
-
-            for j in range(n_modes):
-                q_i = xq[j]
-                q_i_dot = xqd[j]
-                omega2_i = omega2[j]
-                damping_i = damping[j]
-                phi_1 = shapes[first + 0, j]
-                dphi_1 = shapes[first + 1, j]
-                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            break
-        t_end = time[s + 1]
-        dt = t_end - t
-        half = 0.5 * dt
-        sixth = dt / 6.0
-        t_mid = t + half
-        u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
-        u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
-        u_dot_mid = v + a * t_mid
-        u_dot_end = v + a * t_end
-        # flags at the step's midpoint; road and shapes at its middle and end
-        xi = u_mid + 0
-        Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_1, road_slope_mid_1 = road_at(road, xi)
-        road_end_1, road_slope_end_1 = road_at(road, u_end + 0)
-        if sine:
-            _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
-        else:
-            _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
-            _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
-        # stage 1 at t (with the outputs and accelerations of time[s])
+        if s < n_steps:  # the step's set-up (the grid's last row has no step)
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            # flags at the step's midpoint; road and shapes at its middle and end
+            xi = u_mid + 0
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = road_at(road, xi)
+            road_end_1, road_slope_end_1 = road_at(road, u_end + 0)
+            if sine:
+                _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
+                _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
+        # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
+        # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
@@ -1215,6 +1195,16 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         out_term_0 = Lambda_1*c_t
         outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot - c_t*y_t_dot + g*(m_a + m_t) + k_t*r_1 - k_t*y_t + out_term_0*slope_1*u_dot + out_term_0*velocity_1)
 
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = xq[j]
+                q_i_dot = xqd[j]
+                omega2_i = omega2[j]
+                damping_i = damping[j]
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 1, j]
+                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            break
         increment_0 = y_a_dot
         increment_rate_0 = vehicle_acceleration_0
         y_a = start_0 + half * y_a_dot

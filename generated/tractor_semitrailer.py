@@ -1,4 +1,4 @@
-# vbi-generated: sha256=6fdfae48762f2b51ad5c51ed4101acba0dbe7b4d2c668508d498c59e4584c629
+# vbi-generated: sha256=453f9a4b762f019e5160cf8f6c6c88446a1c4c993604e9dd1933f9a72e323c80
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2
@@ -63,7 +63,8 @@ Surface velocity: total derivative, eq. (10).
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop, bonded or unilateral tyres),
+Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
+rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
 contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
 metrics only) over crossing_metrics.
 """
@@ -88,7 +89,7 @@ FASTMATH = set()
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "6fdfae48762f2b51ad5c51ed4101acba0dbe7b4d2c668508d498c59e4584c629"
+INPUT_HASH = "453f9a4b762f019e5160cf8f6c6c88446a1c4c993604e9dd1933f9a72e323c80"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -1492,6 +1493,16 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _any_airborne(contact):
+    """True if a tyre is off the road (gamma_k != 1 for some contact k): a bool, never a
+    literal, so the functions it is passed to are compiled for one type of it."""
+    for k in range(N_CONTACTS):
+        if contact[k] != 1.0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -1503,9 +1514,7 @@ def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, bridge, phi, dphi)
-    airborne = False
-    for k in range(N_CONTACTS):
-        airborne = airborne or contact[k] != 1.0
+    airborne = _any_airborne(contact)
     _evaluate(t, state, params, _constants(params), bridge, road, flags, contact, airborne,
               dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
@@ -1622,12 +1631,12 @@ def rk4(time, state0, params, bridge, road, limits, unilateral, contact, events,
     Returns -1; the index of the first step whose state is past its limits or not finite;
     or -2 if more switches occur than `events` holds or MAX_SWITCHES_PER_STEP in one step.
 
-    Bonded tyres run the fused loop (_rk4_fused: one pass over the modes per stage); tyres
-    that can fly, and masses riding on the beam, the general one (_rk4_general): the same
-    equations, the same classical RK4.
+    Bonded tyres run the fused loop (rk4_bonded: one pass over the modes per stage); tyres
+    that can fly the general one (_rk4_general): the same equations, the same classical
+    RK4.
     """
     if not unilateral and contact.min() == 1.0:
-        return _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations,
+        return rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations,
                           outputs)
     return _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact,
                         events, states, accelerations, outputs)
@@ -1685,9 +1694,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
             contact_flags(t + 0.5 * dt, params, bridge, flags)
             contact_shapes(t + 0.5 * dt, params, bridge, phi_mid, dphi_mid)
             contact_shapes(t + dt, params, bridge, phi_end, dphi_end)
-        airborne = False
-        for k in range(N_CONTACTS):
-            airborne = airborne or contact[k] != 1.0
+        airborne = _any_airborne(contact)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -1758,9 +1765,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
                 n_events += 1
                 switched[first] = max(abs(outputs[s, first]), 1.0)
                 contact[first] = 0.0 if contact[first] == 1.0 else 1.0
-                airborne = False
-                for k in range(N_CONTACTS):
-                    airborne = airborne or contact[k] != 1.0
+                airborne = _any_airborne(contact)
                 start, rest = start + h, rest - h
                 contact_shapes(start, params, bridge,
                                work[0, :N_CONTACTS * n_modes].reshape((N_CONTACTS, n_modes)),
@@ -2168,8 +2173,10 @@ def _table_blocks(xi, bridge, n_modes, shapes, row, k):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations, outputs):
-    """rk4 with every tyre on the road, fused: per stage the vehicle's equations once, then
+def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations, outputs):
+    """rk4 with every tyre on the road (bonded, not unilateral), fused: what rk4 runs then,
+    callable on its own (it compiles in about half the time of rk4, which compiles its
+    general loop for flying tyres too). Per stage the vehicle's equations once, then
     ONE pass over the modes that computes each mode's acceleration, its RK4 increment, its
     state at the next stage and its share of the next stage's contact sums. The same
     equations as _evaluate (the same generated terms).
@@ -2375,156 +2382,52 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         road_start_5 = road_end_5
         road_slope_start_5 = road_slope_end_5
         u_dot_start = v + a * t
-        if s == n_steps:  # the grid's last row: its accelerations and outputs, no step
-            u_dot = u_dot_start
-            r_1 = road_start_1
-            dr_1 = road_slope_start_1
-            r_2 = road_start_2
-            dr_2 = road_slope_start_2
-            r_3 = road_start_3
-            dr_3 = road_slope_start_3
-            r_4 = road_start_4
-            dr_4 = road_slope_start_4
-            r_5 = road_start_5
-            dr_5 = road_slope_start_5
-            term_1 = k_t1*r_1
-            term_2 = Lambda_1*c_t1
-            term_3 = term_0*term_2
-            term_4 = dr_1*u_dot
-            term_5 = slope_1*u_dot
-            term_9 = k_t2*r_2
-            term_10 = Lambda_2*c_t2
-            term_11 = term_10*term_6
-            term_12 = Lambda_2*k_t2
-            term_13 = dr_2*u_dot
-            term_14 = slope_2*u_dot
-            term_19 = Lambda_3*c_t3
-            term_20 = term_15*term_19
-            term_21 = dr_3*u_dot
-            term_25 = term_24*theta2
-            term_27 = term_26*theta2_dot
-            term_28 = slope_3*u_dot
-            term_29 = -f1*term_24*theta1 - f1*term_26*theta1_dot + term_24*y_1 + term_26*y_1_dot
-            term_30 = Lambda_4*c_t3
-            term_31 = term_15*term_30
-            term_32 = term_22*u_dot
-            term_33 = slope_4*u_dot
-            term_34 = Lambda_5*c_t3
-            term_35 = term_15*term_34
-            term_37 = slope_5*u_dot
-            term_38 = c3*y_t4_dot
-            term_60 = k3*y_t4
-            term_63 = c3*y_t5_dot
-            term_66 = k3*y_t5
-            term_69 = c3*theta2_dot
-            term_75 = k3*theta2
-            term_77 = c2*y_t2_dot
-            term_78 = k2*y_t2
-            term_92 = term_56*theta1
-            term_104 = term_56*theta1_dot
-            term_182 = Lambda_1**2
-            term_183 = c_t1*term_182
-            term_230 = Lambda_2**2
-            term_231 = c_t2*term_230
-            term_249 = Lambda_3**2
-            term_250 = c_t3*term_249
-            term_318 = Lambda_4**2
-            term_319 = c_t3*term_318
-            term_320 = Lambda_5**2
-            term_321 = c_t3*term_320
-            vehicle_acceleration_0 = Lambda_1*deflection_1*k_t1*term_0 + c1*term_0*y_1_dot + c_t1*term_0*term_4 + k1*term_0*y_1 + term_0*term_1 - term_0*y_t1*(k1 + k_t1) - term_0*y_t1_dot*(c1 + c_t1) + term_3*term_5 + term_3*velocity_1
-            vehicle_acceleration_1 = c_t2*term_13*term_6 + deflection_2*term_12*term_6 + term_11*term_14 + term_11*velocity_2 + term_6*term_9 - term_6*y_t2*(k2 + k_t2) - term_6*y_t2_dot*(c2 + c_t2) - term_7*theta1_dot*w1 + term_7*y_1_dot - term_8*theta1*w1 + term_8*y_1
-            vehicle_acceleration_2 = Lambda_3*deflection_3*term_16 + r_3*term_16 - term_17*y_t3 - term_18*y_t3_dot + term_20*term_28 + term_20*velocity_3 + term_21*term_22 + term_23*term_25 + term_23*term_27 + term_29
-            vehicle_acceleration_3 = Lambda_4*deflection_4*term_16 + dr_4*term_32 + r_4*term_16 - term_17*y_t4 - term_18*y_t4_dot - term_25*w2 - term_27*w2 + term_29 + term_31*term_33 + term_31*velocity_4
-            vehicle_acceleration_4 = Lambda_5*deflection_5*term_16 + dr_5*term_32 + r_5*term_16 - term_17*y_t5 - term_18*y_t5_dot - term_25*term_36 - term_27*term_36 + term_29 + term_35*term_37 + term_35*velocity_5
-            vehicle_acceleration_5 = c1*term_56*term_68*y_t1_dot + c3*term_56*term_57*term_62*y_t3_dot + k1*term_56*term_68*y_t1 + k3*term_56*term_57*term_62*y_t3 - term_104*(3*J1*a2*c3*f1*m_a2*w2 + J2*a1*c2*m_a1*term_87 + 3*J2*a1*c3*m_a1*term_50 + J2*c2*f1*m_a2*term_87 + a1*c2*m_a1*m_a2*term_39*term_87 + 3*a1*c3*m_a1*m_a2*term_39*term_50 + 3*a2*c3*f1*m_a1*m_a2*term_47*w2 - f1*term_100 - f1*term_103 - f1*term_94 - f1*term_99 - term_101*w1 - term_102*term_50*term_53 - term_93*w1 - term_95*w1 - term_96*w1 - term_97*w1) - term_38*term_59 + term_56*y_1*(3*J1*a2*k3*m_a2*w2 + 3*a2*k3*m_a1*m_a2*term_47*w2 - k1*term_45 - k1*term_46 - k1*term_49 - k1*term_52 - k1*term_67 + term_106 + term_109 + term_112 - term_113 + term_115 + term_118 - term_79 - term_81 - term_82 - term_83 - term_84 - term_86 - term_88 - term_89 - term_91) + term_56*y_1_dot*(3*J1*a2*c3*m_a2*w2 + 3*a2*c3*m_a1*m_a2*term_47*w2 - c1*term_45 - c1*term_46 - c1*term_49 - c1*term_52 - c1*term_67 - term_100 - term_101 - term_103 + term_119 + term_120 + term_121 - term_122 + term_123 + term_124 - term_93 - term_94 - term_95 - term_96 - term_97 - term_99) - term_59*term_60 - term_63*term_65 - term_65*term_66 - term_69*term_74 - term_74*term_75 - term_76*term_77 - term_76*term_78 - term_92*(3*J1*a2*f1*k3*m_a2*w2 + J2*a1*k2*m_a1*term_87 + 3*J2*a1*k3*m_a1*term_50 + J2*f1*k2*m_a2*term_87 + a1*k2*m_a1*m_a2*term_39*term_87 + 3*a1*k3*m_a1*m_a2*term_39*term_50 + 3*a2*f1*k3*m_a1*m_a2*term_47*w2 - f1*term_81 - f1*term_86 - f1*term_88 - f1*term_91 - term_50*term_53*term_90 - term_79*w1 - term_82*w1 - term_83*w1 - term_84*w1 - term_89*w1)
-            vehicle_acceleration_6 = c1*term_126*term_56*y_t1_dot + c3*m_a1*term_127*term_56*term_62*y_t3_dot + k1*term_126*term_56*y_t1 + k3*m_a1*term_127*term_56*term_62*y_t3 - term_104*(J2*c2*m_a1*term_87 + J2*c2*m_a2*term_87 + 3*J2*c3*m_a1*term_50 + c2*m_a1*m_a2*term_39*term_87 + 3*c3*m_a1*m_a2*term_39*term_50 - term_102*term_133 - term_119 - term_120 - term_121 + term_122 - term_123 - term_124) - term_129*term_38 - term_129*term_60 - term_130*term_63 - term_130*term_66 - term_131*term_69 - term_131*term_75 - term_132*term_77 - term_132*term_78 + term_56*y_1*(3*J2*f1*k3*m_a1 + J2*k2*m_a1*w1 + J2*k2*m_a2*w1 + 3*a1*a2*k3*m_a1*m_a2*w2 + 3*f1*k3*m_a1*m_a2*term_39 - k1*term_107 - k1*term_110 - k1*term_125 + k2*m_a1*m_a2*term_39*w1 - k2*term_107 - k2*term_110 - k2*term_125 - term_107*term_85 - term_125*term_85 - term_134*term_90) + term_56*y_1_dot*(J2*c2*m_a1*w1 + J2*c2*m_a2*w1 + 3*J2*c3*f1*m_a1 + 3*a1*a2*c3*m_a1*m_a2*w2 - c1*term_107 - c1*term_110 - c1*term_125 + c2*m_a1*m_a2*term_39*w1 - c2*term_107 - c2*term_110 - c2*term_125 + 3*c3*f1*m_a1*m_a2*term_39 - term_102*term_134 - term_107*term_98 - term_125*term_98) - term_92*(J2*k2*m_a1*term_87 + J2*k2*m_a2*term_87 + 3*J2*k3*m_a1*term_50 + k2*m_a1*m_a2*term_39*term_87 + 3*k3*m_a1*m_a2*term_39*term_50 - term_106 - term_109 - term_112 + term_113 - term_115 - term_118 - term_133*term_90)
-            vehicle_acceleration_7 = a2*c1*m_a2*term_56*term_57*y_t1_dot + a2*k1*m_a2*term_56*term_57*y_t1 + c3*term_154*term_56*y_t3_dot + k3*term_154*term_56*y_t3 - term_104*(3*J1*c3*f1*m_a1*w2 + 3*J1*c3*f1*m_a2*w2 + a1*a2*c2*f1*m_a1*m_a2*w1 + a1*a2*c2*m_a1*m_a2*term_87 + 6*a1*a2*c3*m_a1*m_a2*term_50 - c2*term_171*term_87 + 3*c3*f1*m_a1*m_a2*term_47*w2 + 3*c3*m_a1*m_a2*term_166*w2 - f1*term_177 - f1*term_180 - term_168*term_98 - term_174*term_179*term_50 - term_176*w1 - term_178*w1) - term_136*term_77 - term_136*term_78 - term_149*term_38 - term_149*term_60 - term_153*term_63 - term_153*term_66 - term_163*term_69 - term_163*term_75 + term_56*y_1*(3*J1*k3*m_a1*w2 + 3*J1*k3*m_a2*w2 + a1*a2*f1*k1*m_a1*m_a2 + a1*a2*f1*k2*m_a1*m_a2 + 6*a1*a2*f1*k3*m_a1*m_a2 + a1*a2*k2*m_a1*m_a2*w1 - k1*term_140 - k1*term_146 - k2*term_135*term_41 + 3*k3*m_a1*m_a2*term_47*w2 + 3*k3*m_a1*m_a2*term_50*w2 - term_147*term_85 - term_164 - term_165 - term_169 - term_172*term_181 - term_175) + term_56*y_1_dot*(3*J1*c3*m_a1*w2 + 3*J1*c3*m_a2*w2 + a1*a2*c1*f1*m_a1*m_a2 + a1*a2*c2*f1*m_a1*m_a2 + a1*a2*c2*m_a1*m_a2*w1 + 6*a1*a2*c3*f1*m_a1*m_a2 - c1*term_140 - c1*term_146 - c2*term_135*term_41 + 3*c3*m_a1*m_a2*term_47*w2 + 3*c3*m_a1*m_a2*term_50*w2 - term_147*term_98 - term_176 - term_177 - term_178 - term_179*term_181 - term_180) - term_92*(3*J1*f1*k3*m_a1*w2 + 3*J1*f1*k3*m_a2*w2 + a1*a2*f1*k2*m_a1*m_a2*w1 + a1*a2*k2*m_a1*m_a2*term_87 + 6*a1*a2*k3*m_a1*m_a2*term_50 + 3*f1*k3*m_a1*m_a2*term_47*w2 - f1*term_165 - f1*term_175 + 3*k3*m_a1*m_a2*term_166*w2 - term_164*w1 - term_168*term_85 - term_169*w1 - term_170*term_171 - term_173*term_174)
-            contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_1 + Lambda_1*term_214*(6*a1*f1*g*k1*k2*k3*k_t1*k_t3*m_a1*term_71 + 6*a1*f1*g*k1*k3*k_t1*k_t2*k_t3*m_a1*term_71 + 2*a1*g*k1*k2*k3*k_t1*k_t2*m_a1*term_71*w1 + 3*a1*g*k1*k2*k3*k_t1*k_t2*m_a1*term_72*w1 + 2*a1*g*k1*k2*k_t1*k_t2*k_t3*m_a1*term_71*w1 + 3*a1*g*k1*k2*k_t1*k_t2*k_t3*m_a1*term_72*w1 + 3*a2*g*k1*k2*k3*k_t1*k_t2*m_a2*term_87*w2 + 3*a2*g*k1*k2*k_t1*k_t2*k_t3*m_a2*term_87*w2 + 2*f1*g*k1*k2*k3*k_t1*k_t2*m_a2*term_71*w1 + 3*f1*g*k1*k2*k3*k_t1*k_t2*m_a2*term_72*w1 + 6*f1*g*k1*k2*k3*k_t1*k_t2*m_t3*term_71*w1 + 6*f1*g*k1*k2*k3*k_t1*k_t3*m_t2*term_71*w1 + 2*f1*g*k1*k2*k_t1*k_t2*k_t3*m_a2*term_71*w1 + 3*f1*g*k1*k2*k_t1*k_t2*k_t3*m_a2*term_72*w1 + 12*f1*g*k2*k3*k_t1*k_t2*k_t3*m_t1*term_71*w1 - g*term_198*term_215*term_90 - k2*term_160*term_188*term_217 - m_t1*term_220 - m_t2*term_220 - term_155*term_224 - term_157*term_224 - term_161*term_229 - term_162*term_229 - term_193*term_219 - term_198*term_219 - term_199*term_221 - term_200*term_221 - term_203*term_221 - term_205*term_221 - term_210*term_221 - term_210*term_228 - term_211*term_221 - term_211*term_228 - term_213*term_221 - term_223*term_225 - term_223*term_226 - term_223*term_227) - deflection_1*k_t1*term_182 - term_183*term_5 - term_183*velocity_1 - term_2*term_4
-            contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_9 - deflection_2*k_t2*term_230 - g*term_12*term_214*(k1*m_t2*term_212 + m_t1*term_244 + m_t2*term_244 + term_116*term_238 + term_116*term_240 - term_135*term_238 - term_135*term_240 + term_155*term_239 + term_155*term_248 + term_157*term_239 + term_157*term_248 - term_160*term_233 + term_161*term_233 + term_162*term_233 + term_194*term_245 + term_196*term_246 + term_202*term_237 + term_202*term_247 + term_204*term_237 + term_204*term_247 + term_212*term_246 + term_218*term_234 + term_218*term_236 + term_225*term_232 + term_226*term_232 + term_227*term_232 - term_232*term_90 - term_234*term_235 - term_234*term_243 - term_235*term_236 - term_236*term_243 - term_238*term_241) - term_10*term_13 - term_14*term_231 - term_231*velocity_2
-            contact_load_3 = Lambda_3*c_t3*y_t3_dot - Lambda_3*k_t3*r_3 + Lambda_3*k_t3*y_t3 + Lambda_3*term_214*(term_252 + term_253 + term_257 + term_259 + term_261 + term_262 + term_264 + term_267 + term_269 - term_272 - term_275 - term_276 - term_278 - term_280 - term_281 - term_284 - term_285 - term_286 + term_290 + term_291 + term_294 + term_295 + term_297 + term_298 + term_299 - term_302 - term_304 - term_306 - term_307 - term_308 - term_310 - term_311 - term_317) - deflection_3*k_t3*term_249 - term_19*term_21 - term_250*term_28 - term_250*velocity_3
-            contact_load_4 = Lambda_4*c_t3*y_t4_dot - Lambda_4*k_t3*r_4 + Lambda_4*k_t3*y_t4 - Lambda_4*term_214*term_317 - deflection_4*k_t3*term_318 - dr_4*term_30*u_dot - term_319*term_33 - term_319*velocity_4
-            contact_load_5 = Lambda_5*c_t3*y_t5_dot - Lambda_5*k_t3*r_5 + Lambda_5*k_t3*y_t5 + Lambda_5*term_214*(-term_252 - term_253 - term_257 - term_259 - term_261 - term_262 - term_264 - term_267 - term_269 + term_272 + term_275 + term_276 + term_278 + term_280 + term_281 + term_284 + term_285 + term_286 - term_290 - term_291 - term_294 - term_295 - term_297 - term_298 - term_299 + term_302 + term_304 + term_306 + term_307 + term_308 + term_310 + term_311 - term_317) - deflection_5*k_t3*term_320 - dr_5*term_34*u_dot - term_321*term_37 - term_321*velocity_5
-            accelerations[s, 0] = vehicle_acceleration_0
-            accelerations[s, 1] = vehicle_acceleration_1
-            accelerations[s, 2] = vehicle_acceleration_2
-            accelerations[s, 3] = vehicle_acceleration_3
-            accelerations[s, 4] = vehicle_acceleration_4
-            accelerations[s, 5] = vehicle_acceleration_5
-            accelerations[s, 6] = vehicle_acceleration_6
-            accelerations[s, 7] = vehicle_acceleration_7
-            # outputs at time[s]
-            out_term_0 = Lambda_1*c_t1
-            out_term_79 = Lambda_2*c_t2
-            out_term_91 = Lambda_3*c_t3
-            out_term_92 = c_t3*u_dot
-            outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_30*(-k_t3*out_term_36*out_term_58 + m_a1*out_term_68 + m_a2*out_term_72 + m_a2*out_term_73 + m_a2*out_term_76 + m_a2*out_term_77 + m_t1*out_term_68 + m_t1*out_term_72 + m_t1*out_term_73 + m_t1*out_term_76 + m_t1*out_term_77 - m_t2*out_term_41*out_term_61 + m_t2*out_term_68 - out_term_10*out_term_67 - out_term_11*out_term_48 + out_term_26*out_term_71 + out_term_31*out_term_38 + out_term_31*out_term_40 - out_term_31*out_term_51 - out_term_31*out_term_52 - out_term_31*out_term_54 - out_term_31*out_term_56 - out_term_31*out_term_59 - out_term_31*out_term_60 - out_term_31*out_term_63 - out_term_31*out_term_64 - out_term_31*out_term_65 - out_term_37*out_term_58 - out_term_41*out_term_44 + out_term_45*out_term_69 + out_term_49*out_term_57 + out_term_57*out_term_62 + out_term_66*out_term_69 + out_term_67*out_term_70 + out_term_67*out_term_78 + out_term_71*out_term_74 + out_term_71*out_term_75))
-            outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_30*out_term_31*(k1*m_a1*out_term_83 + m_a1*out_term_87 + m_t1*out_term_87 - m_t2*out_term_8 + m_t2*out_term_87 + m_t2*out_term_89 - out_term_10*out_term_86 + out_term_19*out_term_86 + out_term_24*out_term_88 + out_term_25*out_term_90 + out_term_26*out_term_88 + out_term_29*out_term_90 - out_term_38 - out_term_40 + out_term_45*out_term_70 + out_term_45*out_term_83 + out_term_51 + out_term_52 + out_term_54 + out_term_56 + out_term_59 + out_term_60 + out_term_63 + out_term_64 + out_term_65 + out_term_70*out_term_86 + out_term_78*out_term_86 - out_term_80*out_term_81 - out_term_80*out_term_82 - out_term_81*out_term_84 - out_term_82*out_term_84 - out_term_84*out_term_85) + out_term_79*slope_2*u_dot + out_term_79*velocity_2)
-            outputs[s, 2] = gamma_3 * (Lambda_3*deflection_3*k_t3 - c_t3*y_t3_dot + dr_3*out_term_92 + k_t3*r_3 - k_t3*y_t3 + out_term_30*(-out_term_102 - out_term_105 - out_term_107 - out_term_110 - out_term_114 - out_term_116 - out_term_118 + out_term_121 + out_term_123 + out_term_124 + out_term_126 + out_term_128 + out_term_129 + out_term_130 + out_term_133 + out_term_134 - out_term_138 - out_term_140 - out_term_143 - out_term_145 - out_term_147 - out_term_148 - out_term_149 + out_term_150 + out_term_153 + out_term_154 + out_term_155 + out_term_157 + out_term_159 + out_term_160 + out_term_174 - out_term_95 - out_term_96) + out_term_91*slope_3*u_dot + out_term_91*velocity_3)
-            outputs[s, 3] = gamma_4 * (Lambda_4*c_t3*velocity_4 + Lambda_4*deflection_4*k_t3 + Lambda_4*out_term_92*slope_4 - c_t3*y_t4_dot + dr_4*out_term_92 + k_t3*r_4 - k_t3*y_t4 + out_term_174*out_term_30)
-            outputs[s, 4] = gamma_5 * (Lambda_5*c_t3*velocity_5 + Lambda_5*deflection_5*k_t3 + Lambda_5*out_term_92*slope_5 - c_t3*y_t5_dot + dr_5*out_term_92 + k_t3*r_5 - k_t3*y_t5 + out_term_30*(out_term_102 + out_term_105 + out_term_107 + out_term_110 + out_term_114 + out_term_116 + out_term_118 - out_term_121 - out_term_123 - out_term_124 - out_term_126 - out_term_128 - out_term_129 - out_term_130 - out_term_133 - out_term_134 + out_term_138 + out_term_140 + out_term_143 + out_term_145 + out_term_147 + out_term_148 + out_term_149 - out_term_150 - out_term_153 - out_term_154 - out_term_155 - out_term_157 - out_term_159 - out_term_160 + out_term_174 + out_term_95 + out_term_96))
-
-            for j in range(n_modes):
-                q_i = xq[j]
-                q_i_dot = xqd[j]
-                omega2_i = omega2[j]
-                damping_i = damping[j]
-                phi_1 = shapes[first + 0, j]
-                dphi_1 = shapes[first + 5, j]
-                phi_2 = shapes[first + 1, j]
-                dphi_2 = shapes[first + 6, j]
-                phi_3 = shapes[first + 2, j]
-                dphi_3 = shapes[first + 7, j]
-                phi_4 = shapes[first + 3, j]
-                dphi_4 = shapes[first + 8, j]
-                phi_5 = shapes[first + 4, j]
-                dphi_5 = shapes[first + 9, j]
-                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            break
-        t_end = time[s + 1]
-        dt = t_end - t
-        half = 0.5 * dt
-        sixth = dt / 6.0
-        t_mid = t + half
-        u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
-        u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
-        u_dot_mid = v + a * t_mid
-        u_dot_end = v + a * t_end
-        # flags at the step's midpoint; road and shapes at its middle and end
-        xi = u_mid + 0
-        Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_1, road_slope_mid_1 = road_at(road, xi)
-        road_end_1, road_slope_end_1 = road_at(road, u_end + 0)
-        xi = u_mid + -w1
-        Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_2, road_slope_mid_2 = road_at(road, xi)
-        road_end_2, road_slope_end_2 = road_at(road, u_end + -w1)
-        xi = u_mid + -f1 + s3 - w2
-        Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_3, road_slope_mid_3 = road_at(road, xi)
-        road_end_3, road_slope_end_3 = road_at(road, u_end + -f1 + s3 - w2)
-        xi = u_mid + -f1 - w2
-        Lambda_4 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_4, road_slope_mid_4 = road_at(road, xi)
-        road_end_4, road_slope_end_4 = road_at(road, u_end + -f1 - w2)
-        xi = u_mid + -f1 - s3 - w2
-        Lambda_5 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_5, road_slope_mid_5 = road_at(road, xi)
-        road_end_5, road_slope_end_5 = road_at(road, u_end + -f1 - s3 - w2)
-        if sine:
-            _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
-        else:
-            _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
-            _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
-            _table_blocks(u_mid + -w1, bridge, n_modes, shapes, middle, 1)
-            _table_blocks(u_end + -w1, bridge, n_modes, shapes, final, 1)
-            _table_blocks(u_mid + -f1 + s3 - w2, bridge, n_modes, shapes, middle, 2)
-            _table_blocks(u_end + -f1 + s3 - w2, bridge, n_modes, shapes, final, 2)
-            _table_blocks(u_mid + -f1 - w2, bridge, n_modes, shapes, middle, 3)
-            _table_blocks(u_end + -f1 - w2, bridge, n_modes, shapes, final, 3)
-            _table_blocks(u_mid + -f1 - s3 - w2, bridge, n_modes, shapes, middle, 4)
-            _table_blocks(u_end + -f1 - s3 - w2, bridge, n_modes, shapes, final, 4)
-        # stage 1 at t (with the outputs and accelerations of time[s])
+        if s < n_steps:  # the step's set-up (the grid's last row has no step)
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            # flags at the step's midpoint; road and shapes at its middle and end
+            xi = u_mid + 0
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = road_at(road, xi)
+            road_end_1, road_slope_end_1 = road_at(road, u_end + 0)
+            xi = u_mid + -w1
+            Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_2, road_slope_mid_2 = road_at(road, xi)
+            road_end_2, road_slope_end_2 = road_at(road, u_end + -w1)
+            xi = u_mid + -f1 + s3 - w2
+            Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_3, road_slope_mid_3 = road_at(road, xi)
+            road_end_3, road_slope_end_3 = road_at(road, u_end + -f1 + s3 - w2)
+            xi = u_mid + -f1 - w2
+            Lambda_4 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_4, road_slope_mid_4 = road_at(road, xi)
+            road_end_4, road_slope_end_4 = road_at(road, u_end + -f1 - w2)
+            xi = u_mid + -f1 - s3 - w2
+            Lambda_5 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_5, road_slope_mid_5 = road_at(road, xi)
+            road_end_5, road_slope_end_5 = road_at(road, u_end + -f1 - s3 - w2)
+            if sine:
+                _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
+                _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
+                _table_blocks(u_mid + -w1, bridge, n_modes, shapes, middle, 1)
+                _table_blocks(u_end + -w1, bridge, n_modes, shapes, final, 1)
+                _table_blocks(u_mid + -f1 + s3 - w2, bridge, n_modes, shapes, middle, 2)
+                _table_blocks(u_end + -f1 + s3 - w2, bridge, n_modes, shapes, final, 2)
+                _table_blocks(u_mid + -f1 - w2, bridge, n_modes, shapes, middle, 3)
+                _table_blocks(u_end + -f1 - w2, bridge, n_modes, shapes, final, 3)
+                _table_blocks(u_mid + -f1 - s3 - w2, bridge, n_modes, shapes, middle, 4)
+                _table_blocks(u_end + -f1 - s3 - w2, bridge, n_modes, shapes, final, 4)
+        # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
+        # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
@@ -2613,6 +2516,24 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         outputs[s, 3] = gamma_4 * (Lambda_4*c_t3*velocity_4 + Lambda_4*deflection_4*k_t3 + Lambda_4*out_term_92*slope_4 - c_t3*y_t4_dot + dr_4*out_term_92 + k_t3*r_4 - k_t3*y_t4 + out_term_174*out_term_30)
         outputs[s, 4] = gamma_5 * (Lambda_5*c_t3*velocity_5 + Lambda_5*deflection_5*k_t3 + Lambda_5*out_term_92*slope_5 - c_t3*y_t5_dot + dr_5*out_term_92 + k_t3*r_5 - k_t3*y_t5 + out_term_30*(out_term_102 + out_term_105 + out_term_107 + out_term_110 + out_term_114 + out_term_116 + out_term_118 - out_term_121 - out_term_123 - out_term_124 - out_term_126 - out_term_128 - out_term_129 - out_term_130 - out_term_133 - out_term_134 + out_term_138 + out_term_140 + out_term_143 + out_term_145 + out_term_147 + out_term_148 + out_term_149 - out_term_150 - out_term_153 - out_term_154 - out_term_155 - out_term_157 - out_term_159 - out_term_160 + out_term_174 + out_term_95 + out_term_96))
 
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = xq[j]
+                q_i_dot = xqd[j]
+                omega2_i = omega2[j]
+                damping_i = damping[j]
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 5, j]
+                phi_2 = shapes[first + 1, j]
+                dphi_2 = shapes[first + 6, j]
+                phi_3 = shapes[first + 2, j]
+                dphi_3 = shapes[first + 7, j]
+                phi_4 = shapes[first + 3, j]
+                dphi_4 = shapes[first + 8, j]
+                phi_5 = shapes[first + 4, j]
+                dphi_5 = shapes[first + 9, j]
+                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            break
         increment_0 = y_t1_dot
         increment_rate_0 = vehicle_acceleration_0
         y_t1 = start_0 + half * y_t1_dot

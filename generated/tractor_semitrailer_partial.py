@@ -1,4 +1,4 @@
-# vbi-generated: sha256=8e6f39255e4b6710e4e74a88d721fc1ba39abef34ddc8aba66f7d58f11092f87
+# vbi-generated: sha256=5bc4153b694df69d9ef9afa4f4a12d2f97db1be62c839544d10330d52f05456e
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2
@@ -63,7 +63,8 @@ Surface velocity: partial derivative only, App. A.5.
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop, bonded or unilateral tyres),
+Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
+rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
 contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
 metrics only) over crossing_metrics.
 """
@@ -88,7 +89,7 @@ FASTMATH = set()
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "8e6f39255e4b6710e4e74a88d721fc1ba39abef34ddc8aba66f7d58f11092f87"
+INPUT_HASH = "5bc4153b694df69d9ef9afa4f4a12d2f97db1be62c839544d10330d52f05456e"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -1463,6 +1464,16 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _any_airborne(contact):
+    """True if a tyre is off the road (gamma_k != 1 for some contact k): a bool, never a
+    literal, so the functions it is passed to are compiled for one type of it."""
+    for k in range(N_CONTACTS):
+        if contact[k] != 1.0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -1474,9 +1485,7 @@ def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, bridge, phi, dphi)
-    airborne = False
-    for k in range(N_CONTACTS):
-        airborne = airborne or contact[k] != 1.0
+    airborne = _any_airborne(contact)
     _evaluate(t, state, params, _constants(params), bridge, road, flags, contact, airborne,
               dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
@@ -1593,12 +1602,12 @@ def rk4(time, state0, params, bridge, road, limits, unilateral, contact, events,
     Returns -1; the index of the first step whose state is past its limits or not finite;
     or -2 if more switches occur than `events` holds or MAX_SWITCHES_PER_STEP in one step.
 
-    Bonded tyres run the fused loop (_rk4_fused: one pass over the modes per stage); tyres
-    that can fly, and masses riding on the beam, the general one (_rk4_general): the same
-    equations, the same classical RK4.
+    Bonded tyres run the fused loop (rk4_bonded: one pass over the modes per stage); tyres
+    that can fly the general one (_rk4_general): the same equations, the same classical
+    RK4.
     """
     if not unilateral and contact.min() == 1.0:
-        return _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations,
+        return rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations,
                           outputs)
     return _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact,
                         events, states, accelerations, outputs)
@@ -1656,9 +1665,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
             contact_flags(t + 0.5 * dt, params, bridge, flags)
             contact_shapes(t + 0.5 * dt, params, bridge, phi_mid, dphi_mid)
             contact_shapes(t + dt, params, bridge, phi_end, dphi_end)
-        airborne = False
-        for k in range(N_CONTACTS):
-            airborne = airborne or contact[k] != 1.0
+        airborne = _any_airborne(contact)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -1729,9 +1736,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
                 n_events += 1
                 switched[first] = max(abs(outputs[s, first]), 1.0)
                 contact[first] = 0.0 if contact[first] == 1.0 else 1.0
-                airborne = False
-                for k in range(N_CONTACTS):
-                    airborne = airborne or contact[k] != 1.0
+                airborne = _any_airborne(contact)
                 start, rest = start + h, rest - h
                 contact_shapes(start, params, bridge,
                                work[0, :N_CONTACTS * n_modes].reshape((N_CONTACTS, n_modes)),
@@ -2139,8 +2144,10 @@ def _table_blocks(xi, bridge, n_modes, shapes, row, k):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations, outputs):
-    """rk4 with every tyre on the road, fused: per stage the vehicle's equations once, then
+def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations, outputs):
+    """rk4 with every tyre on the road (bonded, not unilateral), fused: what rk4 runs then,
+    callable on its own (it compiles in about half the time of rk4, which compiles its
+    general loop for flying tyres too). Per stage the vehicle's equations once, then
     ONE pass over the modes that computes each mode's acceleration, its RK4 increment, its
     state at the next stage and its share of the next stage's contact sums. The same
     equations as _evaluate (the same generated terms).
@@ -2331,138 +2338,52 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         road_start_5 = road_end_5
         road_slope_start_5 = road_slope_end_5
         u_dot_start = v + a * t
-        if s == n_steps:  # the grid's last row: its accelerations and outputs, no step
-            u_dot = u_dot_start
-            r_1 = road_start_1
-            dr_1 = road_slope_start_1
-            r_2 = road_start_2
-            dr_2 = road_slope_start_2
-            r_3 = road_start_3
-            dr_3 = road_slope_start_3
-            r_4 = road_start_4
-            dr_4 = road_slope_start_4
-            r_5 = road_start_5
-            dr_5 = road_slope_start_5
-            term_1 = k_t1*r_1
-            term_2 = Lambda_1*c_t1
-            term_3 = dr_1*u_dot
-            term_7 = k_t2*r_2
-            term_8 = Lambda_2*c_t2
-            term_9 = Lambda_2*k_t2
-            term_10 = dr_2*u_dot
-            term_15 = Lambda_3*c_t3
-            term_16 = dr_3*u_dot
-            term_20 = term_19*theta2
-            term_22 = term_21*theta2_dot
-            term_23 = -f1*term_19*theta1 - f1*term_21*theta1_dot + term_19*y_1 + term_21*y_1_dot
-            term_24 = Lambda_4*c_t3
-            term_25 = term_17*u_dot
-            term_26 = Lambda_5*c_t3
-            term_28 = c3*y_t4_dot
-            term_50 = k3*y_t4
-            term_53 = c3*y_t5_dot
-            term_56 = k3*y_t5
-            term_59 = c3*theta2_dot
-            term_65 = k3*theta2
-            term_67 = c2*y_t2_dot
-            term_68 = k2*y_t2
-            term_82 = term_46*theta1
-            term_94 = term_46*theta1_dot
-            term_172 = Lambda_1**2
-            term_219 = Lambda_2**2
-            term_237 = Lambda_3**2
-            term_305 = Lambda_4**2
-            term_306 = Lambda_5**2
-            vehicle_acceleration_0 = Lambda_1*deflection_1*k_t1*term_0 + c1*term_0*y_1_dot + c_t1*term_0*term_3 + k1*term_0*y_1 + term_0*term_1 + term_0*term_2*velocity_1 - term_0*y_t1*(k1 + k_t1) - term_0*y_t1_dot*(c1 + c_t1)
-            vehicle_acceleration_1 = c_t2*term_10*term_4 + deflection_2*term_4*term_9 + term_4*term_7 + term_4*term_8*velocity_2 - term_4*y_t2*(k2 + k_t2) - term_4*y_t2_dot*(c2 + c_t2) - term_5*theta1_dot*w1 + term_5*y_1_dot - term_6*theta1*w1 + term_6*y_1
-            vehicle_acceleration_2 = Lambda_3*deflection_3*term_12 + r_3*term_12 + term_11*term_15*velocity_3 - term_13*y_t3 - term_14*y_t3_dot + term_16*term_17 + term_18*term_20 + term_18*term_22 + term_23
-            vehicle_acceleration_3 = Lambda_4*deflection_4*term_12 + dr_4*term_25 + r_4*term_12 + term_11*term_24*velocity_4 - term_13*y_t4 - term_14*y_t4_dot - term_20*w2 - term_22*w2 + term_23
-            vehicle_acceleration_4 = Lambda_5*deflection_5*term_12 + dr_5*term_25 + r_5*term_12 + term_11*term_26*velocity_5 - term_13*y_t5 - term_14*y_t5_dot - term_20*term_27 - term_22*term_27 + term_23
-            vehicle_acceleration_5 = c1*term_46*term_58*y_t1_dot + c3*term_46*term_47*term_52*y_t3_dot + k1*term_46*term_58*y_t1 + k3*term_46*term_47*term_52*y_t3 - term_28*term_49 + term_46*y_1*(3*J1*a2*k3*m_a2*w2 + 3*a2*k3*m_a1*m_a2*term_37*w2 - k1*term_35 - k1*term_36 - k1*term_39 - k1*term_42 - k1*term_57 + term_102 - term_103 + term_105 + term_108 - term_69 - term_71 - term_72 - term_73 - term_74 - term_76 - term_78 - term_79 - term_81 + term_96 + term_99) + term_46*y_1_dot*(3*J1*a2*c3*m_a2*w2 + 3*a2*c3*m_a1*m_a2*term_37*w2 - c1*term_35 - c1*term_36 - c1*term_39 - c1*term_42 - c1*term_57 + term_109 + term_110 + term_111 - term_112 + term_113 + term_114 - term_83 - term_84 - term_85 - term_86 - term_87 - term_89 - term_90 - term_91 - term_93) - term_49*term_50 - term_53*term_55 - term_55*term_56 - term_59*term_64 - term_64*term_65 - term_66*term_67 - term_66*term_68 - term_82*(3*J1*a2*f1*k3*m_a2*w2 + J2*a1*k2*m_a1*term_77 + 3*J2*a1*k3*m_a1*term_40 + J2*f1*k2*m_a2*term_77 + a1*k2*m_a1*m_a2*term_29*term_77 + 3*a1*k3*m_a1*m_a2*term_29*term_40 + 3*a2*f1*k3*m_a1*m_a2*term_37*w2 - f1*term_71 - f1*term_76 - f1*term_78 - f1*term_81 - term_40*term_43*term_80 - term_69*w1 - term_72*w1 - term_73*w1 - term_74*w1 - term_79*w1) - term_94*(3*J1*a2*c3*f1*m_a2*w2 + J2*a1*c2*m_a1*term_77 + 3*J2*a1*c3*m_a1*term_40 + J2*c2*f1*m_a2*term_77 + a1*c2*m_a1*m_a2*term_29*term_77 + 3*a1*c3*m_a1*m_a2*term_29*term_40 + 3*a2*c3*f1*m_a1*m_a2*term_37*w2 - f1*term_84 - f1*term_89 - f1*term_90 - f1*term_93 - term_40*term_43*term_92 - term_83*w1 - term_85*w1 - term_86*w1 - term_87*w1 - term_91*w1)
-            vehicle_acceleration_6 = c1*term_116*term_46*y_t1_dot + c3*m_a1*term_117*term_46*term_52*y_t3_dot + k1*term_116*term_46*y_t1 + k3*m_a1*term_117*term_46*term_52*y_t3 - term_119*term_28 - term_119*term_50 - term_120*term_53 - term_120*term_56 - term_121*term_59 - term_121*term_65 - term_122*term_67 - term_122*term_68 + term_46*y_1*(3*J2*f1*k3*m_a1 + J2*k2*m_a1*w1 + J2*k2*m_a2*w1 + 3*a1*a2*k3*m_a1*m_a2*w2 + 3*f1*k3*m_a1*m_a2*term_29 - k1*term_100 - k1*term_115 - k1*term_97 + k2*m_a1*m_a2*term_29*w1 - k2*term_100 - k2*term_115 - k2*term_97 - term_115*term_75 - term_124*term_80 - term_75*term_97) + term_46*y_1_dot*(J2*c2*m_a1*w1 + J2*c2*m_a2*w1 + 3*J2*c3*f1*m_a1 + 3*a1*a2*c3*m_a1*m_a2*w2 - c1*term_100 - c1*term_115 - c1*term_97 + c2*m_a1*m_a2*term_29*w1 - c2*term_100 - c2*term_115 - c2*term_97 + 3*c3*f1*m_a1*m_a2*term_29 - term_115*term_88 - term_124*term_92 - term_88*term_97) - term_82*(J2*k2*m_a1*term_77 + J2*k2*m_a2*term_77 + 3*J2*k3*m_a1*term_40 + k2*m_a1*m_a2*term_29*term_77 + 3*k3*m_a1*m_a2*term_29*term_40 - term_102 + term_103 - term_105 - term_108 - term_123*term_80 - term_96 - term_99) - term_94*(J2*c2*m_a1*term_77 + J2*c2*m_a2*term_77 + 3*J2*c3*m_a1*term_40 + c2*m_a1*m_a2*term_29*term_77 + 3*c3*m_a1*m_a2*term_29*term_40 - term_109 - term_110 - term_111 + term_112 - term_113 - term_114 - term_123*term_92)
-            vehicle_acceleration_7 = a2*c1*m_a2*term_46*term_47*y_t1_dot + a2*k1*m_a2*term_46*term_47*y_t1 + c3*term_144*term_46*y_t3_dot + k3*term_144*term_46*y_t3 - term_126*term_67 - term_126*term_68 - term_139*term_28 - term_139*term_50 - term_143*term_53 - term_143*term_56 - term_153*term_59 - term_153*term_65 + term_46*y_1*(3*J1*k3*m_a1*w2 + 3*J1*k3*m_a2*w2 + a1*a2*f1*k1*m_a1*m_a2 + a1*a2*f1*k2*m_a1*m_a2 + 6*a1*a2*f1*k3*m_a1*m_a2 + a1*a2*k2*m_a1*m_a2*w1 - k1*term_130 - k1*term_136 - k2*term_125*term_31 + 3*k3*m_a1*m_a2*term_37*w2 + 3*k3*m_a1*m_a2*term_40*w2 - term_137*term_75 - term_154 - term_155 - term_159 - term_162*term_171 - term_165) + term_46*y_1_dot*(3*J1*c3*m_a1*w2 + 3*J1*c3*m_a2*w2 + a1*a2*c1*f1*m_a1*m_a2 + a1*a2*c2*f1*m_a1*m_a2 + a1*a2*c2*m_a1*m_a2*w1 + 6*a1*a2*c3*f1*m_a1*m_a2 - c1*term_130 - c1*term_136 - c2*term_125*term_31 + 3*c3*m_a1*m_a2*term_37*w2 + 3*c3*m_a1*m_a2*term_40*w2 - term_137*term_88 - term_166 - term_167 - term_168 - term_169*term_171 - term_170) - term_82*(3*J1*f1*k3*m_a1*w2 + 3*J1*f1*k3*m_a2*w2 + a1*a2*f1*k2*m_a1*m_a2*w1 + a1*a2*k2*m_a1*m_a2*term_77 + 6*a1*a2*k3*m_a1*m_a2*term_40 + 3*f1*k3*m_a1*m_a2*term_37*w2 - f1*term_155 - f1*term_165 + 3*k3*m_a1*m_a2*term_156*w2 - term_154*w1 - term_158*term_75 - term_159*w1 - term_160*term_161 - term_163*term_164) - term_94*(3*J1*c3*f1*m_a1*w2 + 3*J1*c3*f1*m_a2*w2 + a1*a2*c2*f1*m_a1*m_a2*w1 + a1*a2*c2*m_a1*m_a2*term_77 + 6*a1*a2*c3*m_a1*m_a2*term_40 - c2*term_161*term_77 + 3*c3*f1*m_a1*m_a2*term_37*w2 + 3*c3*m_a1*m_a2*term_156*w2 - f1*term_167 - f1*term_170 - term_158*term_88 - term_164*term_169*term_40 - term_166*w1 - term_168*w1)
-            contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_1 + Lambda_1*term_203*(6*a1*f1*g*k1*k2*k3*k_t1*k_t3*m_a1*term_61 + 6*a1*f1*g*k1*k3*k_t1*k_t2*k_t3*m_a1*term_61 + 2*a1*g*k1*k2*k3*k_t1*k_t2*m_a1*term_61*w1 + 3*a1*g*k1*k2*k3*k_t1*k_t2*m_a1*term_62*w1 + 2*a1*g*k1*k2*k_t1*k_t2*k_t3*m_a1*term_61*w1 + 3*a1*g*k1*k2*k_t1*k_t2*k_t3*m_a1*term_62*w1 + 3*a2*g*k1*k2*k3*k_t1*k_t2*m_a2*term_77*w2 + 3*a2*g*k1*k2*k_t1*k_t2*k_t3*m_a2*term_77*w2 + 2*f1*g*k1*k2*k3*k_t1*k_t2*m_a2*term_61*w1 + 3*f1*g*k1*k2*k3*k_t1*k_t2*m_a2*term_62*w1 + 6*f1*g*k1*k2*k3*k_t1*k_t2*m_t3*term_61*w1 + 6*f1*g*k1*k2*k3*k_t1*k_t3*m_t2*term_61*w1 + 2*f1*g*k1*k2*k_t1*k_t2*k_t3*m_a2*term_61*w1 + 3*f1*g*k1*k2*k_t1*k_t2*k_t3*m_a2*term_62*w1 + 12*f1*g*k2*k3*k_t1*k_t2*k_t3*m_t1*term_61*w1 - g*term_187*term_204*term_80 - k2*term_150*term_177*term_206 - m_t1*term_209 - m_t2*term_209 - term_145*term_213 - term_147*term_213 - term_151*term_218 - term_152*term_218 - term_182*term_208 - term_187*term_208 - term_188*term_210 - term_189*term_210 - term_192*term_210 - term_194*term_210 - term_199*term_210 - term_199*term_217 - term_200*term_210 - term_200*term_217 - term_202*term_210 - term_212*term_214 - term_212*term_215 - term_212*term_216) - c_t1*term_172*velocity_1 - deflection_1*k_t1*term_172 - term_2*term_3
-            contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_7 - c_t2*term_219*velocity_2 - deflection_2*k_t2*term_219 - g*term_203*term_9*(k1*m_t2*term_201 + m_t1*term_232 + m_t2*term_232 + term_106*term_226 + term_106*term_228 - term_125*term_226 - term_125*term_228 + term_145*term_227 + term_145*term_236 + term_147*term_227 + term_147*term_236 - term_150*term_221 + term_151*term_221 + term_152*term_221 + term_183*term_233 + term_185*term_234 + term_191*term_225 + term_191*term_235 + term_193*term_225 + term_193*term_235 + term_201*term_234 + term_207*term_222 + term_207*term_224 + term_214*term_220 + term_215*term_220 + term_216*term_220 - term_220*term_80 - term_222*term_223 - term_222*term_231 - term_223*term_224 - term_224*term_231 - term_226*term_229) - term_10*term_8
-            contact_load_3 = Lambda_3*c_t3*y_t3_dot - Lambda_3*k_t3*r_3 + Lambda_3*k_t3*y_t3 + Lambda_3*term_203*(term_239 + term_240 + term_244 + term_246 + term_248 + term_249 + term_251 + term_254 + term_256 - term_259 - term_262 - term_263 - term_265 - term_267 - term_268 - term_271 - term_272 - term_273 + term_277 + term_278 + term_281 + term_282 + term_284 + term_285 + term_286 - term_289 - term_291 - term_293 - term_294 - term_295 - term_297 - term_298 - term_304) - c_t3*term_237*velocity_3 - deflection_3*k_t3*term_237 - term_15*term_16
-            contact_load_4 = Lambda_4*c_t3*y_t4_dot - Lambda_4*k_t3*r_4 + Lambda_4*k_t3*y_t4 - Lambda_4*term_203*term_304 - c_t3*term_305*velocity_4 - deflection_4*k_t3*term_305 - dr_4*term_24*u_dot
-            contact_load_5 = Lambda_5*c_t3*y_t5_dot - Lambda_5*k_t3*r_5 + Lambda_5*k_t3*y_t5 + Lambda_5*term_203*(-term_239 - term_240 - term_244 - term_246 - term_248 - term_249 - term_251 - term_254 - term_256 + term_259 + term_262 + term_263 + term_265 + term_267 + term_268 + term_271 + term_272 + term_273 - term_277 - term_278 - term_281 - term_282 - term_284 - term_285 - term_286 + term_289 + term_291 + term_293 + term_294 + term_295 + term_297 + term_298 - term_304) - c_t3*term_306*velocity_5 - deflection_5*k_t3*term_306 - dr_5*term_26*u_dot
-            accelerations[s, 0] = vehicle_acceleration_0
-            accelerations[s, 1] = vehicle_acceleration_1
-            accelerations[s, 2] = vehicle_acceleration_2
-            accelerations[s, 3] = vehicle_acceleration_3
-            accelerations[s, 4] = vehicle_acceleration_4
-            accelerations[s, 5] = vehicle_acceleration_5
-            accelerations[s, 6] = vehicle_acceleration_6
-            accelerations[s, 7] = vehicle_acceleration_7
-            # outputs at time[s]
-            out_term_89 = c_t3*u_dot
-            outputs[s, 0] = gamma_1 * (Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_29*(-k_t3*out_term_35*out_term_57 + m_a1*out_term_67 + m_a2*out_term_71 + m_a2*out_term_72 + m_a2*out_term_75 + m_a2*out_term_76 + m_t1*out_term_67 + m_t1*out_term_71 + m_t1*out_term_72 + m_t1*out_term_75 + m_t1*out_term_76 - m_t2*out_term_40*out_term_60 + m_t2*out_term_67 - out_term_10*out_term_47 + out_term_25*out_term_70 + out_term_30*out_term_37 + out_term_30*out_term_39 - out_term_30*out_term_50 - out_term_30*out_term_51 - out_term_30*out_term_53 - out_term_30*out_term_55 - out_term_30*out_term_58 - out_term_30*out_term_59 - out_term_30*out_term_62 - out_term_30*out_term_63 - out_term_30*out_term_64 - out_term_36*out_term_57 - out_term_40*out_term_43 + out_term_44*out_term_68 + out_term_48*out_term_56 + out_term_56*out_term_61 + out_term_65*out_term_68 + out_term_66*out_term_69 + out_term_66*out_term_77 - out_term_66*out_term_9 + out_term_70*out_term_73 + out_term_70*out_term_74))
-            outputs[s, 1] = gamma_2 * (Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_29*out_term_30*(k1*m_a1*out_term_81 + m_a1*out_term_85 + m_t1*out_term_85 - m_t2*out_term_7 + m_t2*out_term_85 + m_t2*out_term_87 + out_term_18*out_term_84 + out_term_23*out_term_86 + out_term_24*out_term_88 + out_term_25*out_term_86 + out_term_28*out_term_88 - out_term_37 - out_term_39 + out_term_44*out_term_69 + out_term_44*out_term_81 + out_term_50 + out_term_51 + out_term_53 + out_term_55 + out_term_58 + out_term_59 + out_term_62 + out_term_63 + out_term_64 + out_term_69*out_term_84 + out_term_77*out_term_84 - out_term_78*out_term_79 - out_term_78*out_term_80 - out_term_79*out_term_82 - out_term_80*out_term_82 - out_term_82*out_term_83 - out_term_84*out_term_9))
-            outputs[s, 2] = gamma_3 * (Lambda_3*c_t3*velocity_3 + Lambda_3*deflection_3*k_t3 - c_t3*y_t3_dot + dr_3*out_term_89 + k_t3*r_3 - k_t3*y_t3 + out_term_29*(-out_term_102 - out_term_104 - out_term_107 - out_term_111 - out_term_113 - out_term_115 + out_term_118 + out_term_120 + out_term_121 + out_term_123 + out_term_125 + out_term_126 + out_term_127 + out_term_130 + out_term_131 - out_term_135 - out_term_137 - out_term_140 - out_term_142 - out_term_144 - out_term_145 - out_term_146 + out_term_147 + out_term_150 + out_term_151 + out_term_152 + out_term_154 + out_term_156 + out_term_157 + out_term_171 - out_term_92 - out_term_93 - out_term_99))
-            outputs[s, 3] = gamma_4 * (Lambda_4*c_t3*velocity_4 + Lambda_4*deflection_4*k_t3 - c_t3*y_t4_dot + dr_4*out_term_89 + k_t3*r_4 - k_t3*y_t4 + out_term_171*out_term_29)
-            outputs[s, 4] = gamma_5 * (Lambda_5*c_t3*velocity_5 + Lambda_5*deflection_5*k_t3 - c_t3*y_t5_dot + dr_5*out_term_89 + k_t3*r_5 - k_t3*y_t5 + out_term_29*(out_term_102 + out_term_104 + out_term_107 + out_term_111 + out_term_113 + out_term_115 - out_term_118 - out_term_120 - out_term_121 - out_term_123 - out_term_125 - out_term_126 - out_term_127 - out_term_130 - out_term_131 + out_term_135 + out_term_137 + out_term_140 + out_term_142 + out_term_144 + out_term_145 + out_term_146 - out_term_147 - out_term_150 - out_term_151 - out_term_152 - out_term_154 - out_term_156 - out_term_157 + out_term_171 + out_term_92 + out_term_93 + out_term_99))
-
-            for j in range(n_modes):
-                q_i = xq[j]
-                q_i_dot = xqd[j]
-                omega2_i = omega2[j]
-                damping_i = damping[j]
-                phi_1 = shapes[first + 0, j]
-                dphi_1 = shapes[first + 5, j]
-                phi_2 = shapes[first + 1, j]
-                dphi_2 = shapes[first + 6, j]
-                phi_3 = shapes[first + 2, j]
-                dphi_3 = shapes[first + 7, j]
-                phi_4 = shapes[first + 3, j]
-                dphi_4 = shapes[first + 8, j]
-                phi_5 = shapes[first + 4, j]
-                dphi_5 = shapes[first + 9, j]
-                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            break
-        t_end = time[s + 1]
-        dt = t_end - t
-        half = 0.5 * dt
-        sixth = dt / 6.0
-        t_mid = t + half
-        u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
-        u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
-        u_dot_mid = v + a * t_mid
-        u_dot_end = v + a * t_end
-        # flags at the step's midpoint; road and shapes at its middle and end
-        xi = u_mid + 0
-        Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_1, road_slope_mid_1 = road_at(road, xi)
-        road_end_1, road_slope_end_1 = road_at(road, u_end + 0)
-        xi = u_mid + -w1
-        Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_2, road_slope_mid_2 = road_at(road, xi)
-        road_end_2, road_slope_end_2 = road_at(road, u_end + -w1)
-        xi = u_mid + -f1 + s3 - w2
-        Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_3, road_slope_mid_3 = road_at(road, xi)
-        road_end_3, road_slope_end_3 = road_at(road, u_end + -f1 + s3 - w2)
-        xi = u_mid + -f1 - w2
-        Lambda_4 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_4, road_slope_mid_4 = road_at(road, xi)
-        road_end_4, road_slope_end_4 = road_at(road, u_end + -f1 - w2)
-        xi = u_mid + -f1 - s3 - w2
-        Lambda_5 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_5, road_slope_mid_5 = road_at(road, xi)
-        road_end_5, road_slope_end_5 = road_at(road, u_end + -f1 - s3 - w2)
-        if sine:
-            _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
-        else:
-            _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
-            _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
-            _table_blocks(u_mid + -w1, bridge, n_modes, shapes, middle, 1)
-            _table_blocks(u_end + -w1, bridge, n_modes, shapes, final, 1)
-            _table_blocks(u_mid + -f1 + s3 - w2, bridge, n_modes, shapes, middle, 2)
-            _table_blocks(u_end + -f1 + s3 - w2, bridge, n_modes, shapes, final, 2)
-            _table_blocks(u_mid + -f1 - w2, bridge, n_modes, shapes, middle, 3)
-            _table_blocks(u_end + -f1 - w2, bridge, n_modes, shapes, final, 3)
-            _table_blocks(u_mid + -f1 - s3 - w2, bridge, n_modes, shapes, middle, 4)
-            _table_blocks(u_end + -f1 - s3 - w2, bridge, n_modes, shapes, final, 4)
-        # stage 1 at t (with the outputs and accelerations of time[s])
+        if s < n_steps:  # the step's set-up (the grid's last row has no step)
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            # flags at the step's midpoint; road and shapes at its middle and end
+            xi = u_mid + 0
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = road_at(road, xi)
+            road_end_1, road_slope_end_1 = road_at(road, u_end + 0)
+            xi = u_mid + -w1
+            Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_2, road_slope_mid_2 = road_at(road, xi)
+            road_end_2, road_slope_end_2 = road_at(road, u_end + -w1)
+            xi = u_mid + -f1 + s3 - w2
+            Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_3, road_slope_mid_3 = road_at(road, xi)
+            road_end_3, road_slope_end_3 = road_at(road, u_end + -f1 + s3 - w2)
+            xi = u_mid + -f1 - w2
+            Lambda_4 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_4, road_slope_mid_4 = road_at(road, xi)
+            road_end_4, road_slope_end_4 = road_at(road, u_end + -f1 - w2)
+            xi = u_mid + -f1 - s3 - w2
+            Lambda_5 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_5, road_slope_mid_5 = road_at(road, xi)
+            road_end_5, road_slope_end_5 = road_at(road, u_end + -f1 - s3 - w2)
+            if sine:
+                _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
+                _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
+                _table_blocks(u_mid + -w1, bridge, n_modes, shapes, middle, 1)
+                _table_blocks(u_end + -w1, bridge, n_modes, shapes, final, 1)
+                _table_blocks(u_mid + -f1 + s3 - w2, bridge, n_modes, shapes, middle, 2)
+                _table_blocks(u_end + -f1 + s3 - w2, bridge, n_modes, shapes, final, 2)
+                _table_blocks(u_mid + -f1 - w2, bridge, n_modes, shapes, middle, 3)
+                _table_blocks(u_end + -f1 - w2, bridge, n_modes, shapes, final, 3)
+                _table_blocks(u_mid + -f1 - s3 - w2, bridge, n_modes, shapes, middle, 4)
+                _table_blocks(u_end + -f1 - s3 - w2, bridge, n_modes, shapes, final, 4)
+        # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
+        # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
@@ -2533,6 +2454,24 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         outputs[s, 3] = gamma_4 * (Lambda_4*c_t3*velocity_4 + Lambda_4*deflection_4*k_t3 - c_t3*y_t4_dot + dr_4*out_term_89 + k_t3*r_4 - k_t3*y_t4 + out_term_171*out_term_29)
         outputs[s, 4] = gamma_5 * (Lambda_5*c_t3*velocity_5 + Lambda_5*deflection_5*k_t3 - c_t3*y_t5_dot + dr_5*out_term_89 + k_t3*r_5 - k_t3*y_t5 + out_term_29*(out_term_102 + out_term_104 + out_term_107 + out_term_111 + out_term_113 + out_term_115 - out_term_118 - out_term_120 - out_term_121 - out_term_123 - out_term_125 - out_term_126 - out_term_127 - out_term_130 - out_term_131 + out_term_135 + out_term_137 + out_term_140 + out_term_142 + out_term_144 + out_term_145 + out_term_146 - out_term_147 - out_term_150 - out_term_151 - out_term_152 - out_term_154 - out_term_156 - out_term_157 + out_term_171 + out_term_92 + out_term_93 + out_term_99))
 
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = xq[j]
+                q_i_dot = xqd[j]
+                omega2_i = omega2[j]
+                damping_i = damping[j]
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 5, j]
+                phi_2 = shapes[first + 1, j]
+                dphi_2 = shapes[first + 6, j]
+                phi_3 = shapes[first + 2, j]
+                dphi_3 = shapes[first + 7, j]
+                phi_4 = shapes[first + 3, j]
+                dphi_4 = shapes[first + 8, j]
+                phi_5 = shapes[first + 4, j]
+                dphi_5 = shapes[first + 9, j]
+                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            break
         increment_0 = y_t1_dot
         increment_rate_0 = vehicle_acceleration_0
         y_t1 = start_0 + half * y_t1_dot

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=1c07d312a76a324ffa56e25a7c7b5faf80fe26a5a069b587fee36d0e40cb79d0
+# vbi-generated: sha256=071be885b659912dd2e20b93f0d171cf5689c1bb36f4633f932d55fe7105a6a6
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with bridge_road.py.j2)
@@ -40,7 +40,7 @@ import numpy
 # give the same numbers in every process, so every operation is the IEEE one written here.
 FASTMATH = set()
 
-INPUT_HASH = "1c07d312a76a324ffa56e25a7c7b5faf80fe26a5a069b587fee36d0e40cb79d0"
+INPUT_HASH = "071be885b659912dd2e20b93f0d171cf5689c1bb36f4633f932d55fe7105a6a6"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=8b7cb40d106aff3752cbccf7c5107d3fed8c43605aeef7a76219311df3dbe3ba
+# vbi-generated: sha256=447bfa7fb52d99d6c84714176d31c0d8c8675d926c592659ddc6057f9375bb22
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -53,7 +53,8 @@ Surface velocity: total derivative, eq. (10).
 Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...], a
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
-Functions: rhs, outputs, rk4 (fused fixed-step loop, bonded or unilateral tyres),
+Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
+rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
 contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
 metrics only) over crossing_metrics.
 """
@@ -78,7 +79,7 @@ FASTMATH = set()
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "8b7cb40d106aff3752cbccf7c5107d3fed8c43605aeef7a76219311df3dbe3ba"
+INPUT_HASH = "447bfa7fb52d99d6c84714176d31c0d8c8675d926c592659ddc6057f9375bb22"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
@@ -857,6 +858,16 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _any_airborne(contact):
+    """True if a tyre is off the road (gamma_k != 1 for some contact k): a bool, never a
+    literal, so the functions it is passed to are compiled for one type of it."""
+    for k in range(N_CONTACTS):
+        if contact[k] != 1.0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     """dX/dt = A(t) X + f(t) at time t (s) into dxdt (eq. 8).
 
@@ -868,9 +879,7 @@ def rhs(t, state, params, bridge, road, flags, contact, dxdt):
     phi = numpy.empty((N_CONTACTS, n_modes))
     dphi = numpy.empty((N_CONTACTS, n_modes))
     contact_shapes(t, params, bridge, phi, dphi)
-    airborne = False
-    for k in range(N_CONTACTS):
-        airborne = airborne or contact[k] != 1.0
+    airborne = _any_airborne(contact)
     _evaluate(t, state, params, _constants(params), bridge, road, flags, contact, airborne,
               dxdt, numpy.empty((1, 1)), -1, phi, dphi)
 
@@ -987,12 +996,12 @@ def rk4(time, state0, params, bridge, road, limits, unilateral, contact, events,
     Returns -1; the index of the first step whose state is past its limits or not finite;
     or -2 if more switches occur than `events` holds or MAX_SWITCHES_PER_STEP in one step.
 
-    Bonded tyres run the fused loop (_rk4_fused: one pass over the modes per stage); tyres
-    that can fly, and masses riding on the beam, the general one (_rk4_general): the same
-    equations, the same classical RK4.
+    Bonded tyres run the fused loop (rk4_bonded: one pass over the modes per stage); tyres
+    that can fly the general one (_rk4_general): the same equations, the same classical
+    RK4.
     """
     if not unilateral and contact.min() == 1.0:
-        return _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations,
+        return rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations,
                           outputs)
     return _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact,
                         events, states, accelerations, outputs)
@@ -1050,9 +1059,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
             contact_flags(t + 0.5 * dt, params, bridge, flags)
             contact_shapes(t + 0.5 * dt, params, bridge, phi_mid, dphi_mid)
             contact_shapes(t + dt, params, bridge, phi_end, dphi_end)
-        airborne = False
-        for k in range(N_CONTACTS):
-            airborne = airborne or contact[k] != 1.0
+        airborne = _any_airborne(contact)
         for m in range(n):
             states[s, m] = x[m]
         # stages k1..k4 at t, t + dt/2, t + dt/2, t + dt (k1 with the outputs at t);
@@ -1123,9 +1130,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
                 n_events += 1
                 switched[first] = max(abs(outputs[s, first]), 1.0)
                 contact[first] = 0.0 if contact[first] == 1.0 else 1.0
-                airborne = False
-                for k in range(N_CONTACTS):
-                    airborne = airborne or contact[k] != 1.0
+                airborne = _any_airborne(contact)
                 start, rest = start + h, rest - h
                 contact_shapes(start, params, bridge,
                                work[0, :N_CONTACTS * n_modes].reshape((N_CONTACTS, n_modes)),
@@ -1465,8 +1470,10 @@ def _table_blocks(xi, bridge, n_modes, shapes, row, k):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations, outputs):
-    """rk4 with every tyre on the road, fused: per stage the vehicle's equations once, then
+def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations, outputs):
+    """rk4 with every tyre on the road (bonded, not unilateral), fused: what rk4 runs then,
+    callable on its own (it compiles in about half the time of rk4, which compiles its
+    general loop for flying tyres too). Per stage the vehicle's equations once, then
     ONE pass over the modes that computes each mode's acceleration, its RK4 increment, its
     state at the next stage and its share of the next stage's contact sums. The same
     equations as _evaluate (the same generated terms).
@@ -1618,105 +1625,40 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         road_start_3 = road_end_3
         road_slope_start_3 = road_slope_end_3
         u_dot_start = v + a * t
-        if s == n_steps:  # the grid's last row: its accelerations and outputs, no step
-            u_dot = u_dot_start
-            r_1 = road_start_1
-            dr_1 = road_slope_start_1
-            r_2 = road_start_2
-            dr_2 = road_slope_start_2
-            r_3 = road_start_3
-            dr_3 = road_slope_start_3
-            term_0 = k_t1*r_1
-            term_1 = Lambda_1*c_t1
-            term_2 = Lambda_1*k_t1
-            term_5 = dr_1*u_dot
-            term_6 = slope_1*u_dot
-            term_8 = k_t2*r_2
-            term_11 = Lambda_2*c_t2
-            term_12 = c_t2*u_dot
-            term_15 = (1/2)*theta
-            term_16 = k2*term_15
-            term_17 = (1/2)*theta_dot
-            term_18 = c2*term_17
-            term_19 = term_11*u_dot
-            term_20 = c2*y_a_dot + k2*y_a
-            term_21 = k_t2*r_3
-            term_22 = dr_3*term_12
-            term_24 = slope_3*term_12
-            term_25 = c2*y_t2_dot
-            term_26 = c2*y_t3_dot
-            term_27 = k2*y_t2
-            term_28 = k2*y_t3
-            term_41 = Lambda_1**2
-            term_42 = c_t1*term_41
-            term_73 = Lambda_2**2
-            term_88 = Lambda_3**2
-            vehicle_acceleration_0 = (c1*y_a_dot + c_t1*term_5 + deflection_1*term_2 + k1*y_a + term_0 + term_1*term_6 + term_1*velocity_1 + term_3*theta_dot + term_4*theta + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-            vehicle_acceleration_1 = term_7*(Lambda_2*deflection_2*k_t2 + dr_2*term_12 + slope_2*term_19 + term_10*y_t2_dot + term_11*velocity_2 + term_14*term_16 + term_14*term_18 + term_20 + term_8 + term_9*y_t2)
-            vehicle_acceleration_2 = term_7*(Lambda_3*c_t2*velocity_3 + Lambda_3*deflection_3*k_t2 + Lambda_3*term_24 + term_10*y_t3_dot - term_16*term_23 - term_18*term_23 + term_20 + term_21 + term_22 + term_9*y_t3)
-            vehicle_acceleration_3 = (c1*y_t1_dot + k1*y_t1 + term_25 + term_26 + term_27 + term_28 + term_30*theta + term_31*theta_dot + y_a*(-k1 - term_29) + y_a_dot*(-c1 - 2*c2))/m_a
-            vehicle_acceleration_4 = (-term_15*(term_35 + term_38 + term_40) - term_17*(c1*term_37 + c2*term_34 + c2*term_39) + term_25*term_32 - term_26*term_33 + term_27*term_32 - term_28*term_33 + term_3*y_t1_dot + term_30*y_a + term_31*y_a_dot + term_4*y_t1)/J
-            contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_0 - deflection_1*k_t1*term_41 - term_1*term_5 - term_2*term_72*(k1*term_34*term_57 + k2*term_49 + k2*term_51 + k2*term_54 + k_t2*term_49 + k_t2*term_51 + k_t2*term_54 + m_a*term_47 + m_t1*term_47 + m_t1*term_58 + term_40*term_53 + term_40*term_55 + term_44 + term_45 + term_53*term_56 + term_55*term_56) - term_42*term_6 - term_42*velocity_1
-            contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_72*(-term_75 - term_77 - term_78 - term_81 + term_82 + term_84 + term_85 + term_86 + term_87) - Lambda_2*term_8 - c_t2*term_73*velocity_2 - deflection_2*k_t2*term_73 - dr_2*term_19 - slope_2*term_12*term_73
-            contact_load_3 = Lambda_3*c_t2*y_t3_dot + Lambda_3*k_t2*y_t3 - Lambda_3*term_21 - Lambda_3*term_22 - Lambda_3*term_72*(term_75 + term_77 + term_78 + term_81 - term_82 - term_84 - term_85 - term_86 + term_87) - c_t2*term_88*velocity_3 - deflection_3*k_t2*term_88 - term_24*term_88
-            accelerations[s, 0] = vehicle_acceleration_0
-            accelerations[s, 1] = vehicle_acceleration_1
-            accelerations[s, 2] = vehicle_acceleration_2
-            accelerations[s, 3] = vehicle_acceleration_3
-            accelerations[s, 4] = vehicle_acceleration_4
-            # outputs at time[s]
-            out_term_0 = Lambda_1*c_t1
-            out_term_35 = Lambda_2*c_t2
-            out_term_36 = c_t2*u_dot
-            outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*out_term_34*(k2*out_term_12 + k2*out_term_15 + k2*out_term_9 + k_t2*out_term_12 + k_t2*out_term_15 + k_t2*out_term_9 + m_a*out_term_17 + m_a*out_term_18 + m_a*out_term_3 + m_t1*out_term_17 + m_t1*out_term_18 + m_t1*out_term_3 + 2*m_t2*out_term_3 + out_term_19*out_term_21 + out_term_5 + out_term_6) + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1)
-            outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 - c_t2*y_t2_dot + dr_2*out_term_36 + k_t2*r_2 - k_t2*y_t2 + out_term_34*(-out_term_40 - out_term_42 - out_term_44 - out_term_47 + out_term_49 + out_term_51 + out_term_52 + out_term_53 + out_term_57) + out_term_35*slope_2*u_dot + out_term_35*velocity_2)
-            outputs[s, 2] = gamma_3 * (Lambda_3*c_t2*velocity_3 + Lambda_3*deflection_3*k_t2 + Lambda_3*out_term_36*slope_3 - c_t2*y_t3_dot + dr_3*out_term_36 + k_t2*r_3 - k_t2*y_t3 + out_term_34*(out_term_40 + out_term_42 + out_term_44 + out_term_47 - out_term_49 - out_term_51 - out_term_52 - out_term_53 + out_term_57))
-
-            for j in range(n_modes):
-                q_i = xq[j]
-                q_i_dot = xqd[j]
-                omega2_i = omega2[j]
-                damping_i = damping[j]
-                phi_1 = shapes[first + 0, j]
-                dphi_1 = shapes[first + 3, j]
-                phi_2 = shapes[first + 1, j]
-                dphi_2 = shapes[first + 4, j]
-                phi_3 = shapes[first + 2, j]
-                dphi_3 = shapes[first + 5, j]
-                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            break
-        t_end = time[s + 1]
-        dt = t_end - t
-        half = 0.5 * dt
-        sixth = dt / 6.0
-        t_mid = t + half
-        u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
-        u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
-        u_dot_mid = v + a * t_mid
-        u_dot_end = v + a * t_end
-        # flags at the step's midpoint; road and shapes at its middle and end
-        xi = u_mid + b1
-        Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_1, road_slope_mid_1 = road_at(road, xi)
-        road_end_1, road_slope_end_1 = road_at(road, u_end + b1)
-        xi = u_mid + -b2 + (1/2)*s2
-        Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_2, road_slope_mid_2 = road_at(road, xi)
-        road_end_2, road_slope_end_2 = road_at(road, u_end + -b2 + (1/2)*s2)
-        xi = u_mid + -b2 - 1/2*s2
-        Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
-        road_mid_3, road_slope_mid_3 = road_at(road, xi)
-        road_end_3, road_slope_end_3 = road_at(road, u_end + -b2 - 1/2*s2)
-        if sine:
-            _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
-        else:
-            _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
-            _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
-            _table_blocks(u_mid + -b2 + (1/2)*s2, bridge, n_modes, shapes, middle, 1)
-            _table_blocks(u_end + -b2 + (1/2)*s2, bridge, n_modes, shapes, final, 1)
-            _table_blocks(u_mid + -b2 - 1/2*s2, bridge, n_modes, shapes, middle, 2)
-            _table_blocks(u_end + -b2 - 1/2*s2, bridge, n_modes, shapes, final, 2)
-        # stage 1 at t (with the outputs and accelerations of time[s])
+        if s < n_steps:  # the step's set-up (the grid's last row has no step)
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            # flags at the step's midpoint; road and shapes at its middle and end
+            xi = u_mid + b1
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = road_at(road, xi)
+            road_end_1, road_slope_end_1 = road_at(road, u_end + b1)
+            xi = u_mid + -b2 + (1/2)*s2
+            Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_2, road_slope_mid_2 = road_at(road, xi)
+            road_end_2, road_slope_end_2 = road_at(road, u_end + -b2 + (1/2)*s2)
+            xi = u_mid + -b2 - 1/2*s2
+            Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_3, road_slope_mid_3 = road_at(road, xi)
+            road_end_3, road_slope_end_3 = road_at(road, u_end + -b2 - 1/2*s2)
+            if sine:
+                _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
+                _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
+                _table_blocks(u_mid + -b2 + (1/2)*s2, bridge, n_modes, shapes, middle, 1)
+                _table_blocks(u_end + -b2 + (1/2)*s2, bridge, n_modes, shapes, final, 1)
+                _table_blocks(u_mid + -b2 - 1/2*s2, bridge, n_modes, shapes, middle, 2)
+                _table_blocks(u_end + -b2 - 1/2*s2, bridge, n_modes, shapes, final, 2)
+        # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
+        # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
@@ -1770,6 +1712,20 @@ def _rk4_fused(time, state0, params, bridge, road, limits, states, accelerations
         outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 - c_t2*y_t2_dot + dr_2*out_term_36 + k_t2*r_2 - k_t2*y_t2 + out_term_34*(-out_term_40 - out_term_42 - out_term_44 - out_term_47 + out_term_49 + out_term_51 + out_term_52 + out_term_53 + out_term_57) + out_term_35*slope_2*u_dot + out_term_35*velocity_2)
         outputs[s, 2] = gamma_3 * (Lambda_3*c_t2*velocity_3 + Lambda_3*deflection_3*k_t2 + Lambda_3*out_term_36*slope_3 - c_t2*y_t3_dot + dr_3*out_term_36 + k_t2*r_3 - k_t2*y_t3 + out_term_34*(out_term_40 + out_term_42 + out_term_44 + out_term_47 - out_term_49 - out_term_51 - out_term_52 - out_term_53 + out_term_57))
 
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = xq[j]
+                q_i_dot = xqd[j]
+                omega2_i = omega2[j]
+                damping_i = damping[j]
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 3, j]
+                phi_2 = shapes[first + 1, j]
+                dphi_2 = shapes[first + 4, j]
+                phi_3 = shapes[first + 2, j]
+                dphi_3 = shapes[first + 5, j]
+                accelerations[s, N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
+            break
         increment_0 = y_t1_dot
         increment_rate_0 = vehicle_acceleration_0
         y_t1 = start_0 + half * y_t1_dot

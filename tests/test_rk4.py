@@ -166,3 +166,38 @@ def test_event_times_with_constant_acceleration(acceleration):
         assert abs(xi - edge) <= 1e-12 * L
         assert xi == pytest.approx(u0 + v * node + a * node**2 / 2 + offset, abs=1e-12 * L)
     assert set(crossing.nodes) <= set(crossing.time.tolist())
+
+
+@pytest.mark.parametrize("bridge", [{}, {"bridge.method": "fe", "bridge.elements": 40,
+                                         "bridge.spans": [15.0, 15.0]}])
+def test_the_fused_loop_is_the_general_loop_for_bonded_tyres(bridge):
+    """rk4_bonded (the fused loop: one pass over the modes per stage) and _rk4_general (stage
+    by stage through _evaluate) are two codings of the same RK4 of the same equations: on
+    a class C road over the sine bridge and over a two-span FE bridge (tabulated shapes)
+    every history column agrees to round-off (1e-11 of its peak; the two sum in different
+    orders), and vbi.kernels.rk4 (what Crossing.run calls) is rk4 bit for bit."""
+    from vbi.kernels import rk4
+
+    crossing = Crossing(Scenario().replace(**{"road.class": "C", **bridge}))
+    kernel, time, state0 = crossing.kernel, crossing.time, crossing.initial_state()
+
+    def run(function, *contact_args):
+        states = np.zeros((time.size, state0.size))
+        accelerations = np.zeros_like(states)
+        outputs = np.zeros((time.size, len(kernel.OUTPUT_NAMES)))
+        failed = function(time, state0, crossing.params, crossing.bridge_array, crossing.road,
+                          crossing.state_limits(), *contact_args, states, accelerations,
+                          outputs)
+        assert failed == -1
+        return states, accelerations, outputs
+
+    contact = (False, np.ones(kernel.N_CONTACTS), np.full((1, 4), np.nan))
+    fused = run(kernel.rk4_bonded)
+    general = run(kernel._rk4_general, *contact)
+    for a, b in zip(fused, general, strict=True):
+        peak = np.abs(a).max(axis=0)
+        assert np.all(np.abs(a - b).max(axis=0) <= 1e-11 * np.maximum(peak, 1e-300))
+    dispatched = run(lambda *args: rk4(kernel, *args[:6], *contact, *args[6:]))
+    direct = run(kernel.rk4, *contact)
+    for a, b in zip(dispatched, direct, strict=True):
+        assert np.array_equal(a, b)

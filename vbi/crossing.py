@@ -21,7 +21,7 @@ from . import road as road_module
 from .bridge import from_config as bridge_from_config
 from .bridge import output_positions
 from .errors import InputError, SimulationError
-from .kernels import call_logged, load, parameter_array, scenario_values
+from .kernels import load, parameter_array, rk4, scenario_values
 from .params import Scenario
 from .result import Result
 
@@ -275,8 +275,8 @@ class Crossing:
         contact = np.ones(kernel.N_CONTACTS)
 
         def acceleration(state):  # dX/dt = [state[nq:], this]
-            call_logged(kernel, "rk4", time, state, self.params, bridge, road, limits, False,
-                        contact, events, states, accelerations, outputs)
+            rk4(kernel, time, state, self.params, bridge, road, limits, False, contact,
+                events, states, accelerations, outputs)
             return accelerations[0]
 
         unit = np.zeros(size)
@@ -350,9 +350,9 @@ class Crossing:
         outputs = np.zeros((time.size, len(kernel.OUTPUT_NAMES)))
         events = np.full((MAX_EVENTS if self.unilateral else 1, 4), np.nan)
         contact = np.ones(kernel.N_CONTACTS)
-        failed = call_logged(kernel, "rk4", time, state0, self.params, self.bridge_array,
-                             self.road, self.state_limits(), self.unilateral, contact, events,
-                             states, accelerations, outputs)
+        failed = rk4(kernel, time, state0, self.params, self.bridge_array, self.road,
+                     self.state_limits(), self.unilateral, contact, events, states,
+                     accelerations, outputs)
         if failed == -2:
             raise SimulationError(f"the tyres left and met the road more than {MAX_EVENTS} "
                                   f"times, or more than {kernel.MAX_SWITCHES_PER_STEP} times "

@@ -74,6 +74,19 @@ def call_logged(kernel: ModuleType, name: str, *args):
 _CALLED: set = set()
 
 
+def rk4(kernel: ModuleType, time, state0, params, bridge, road, limits, unilateral,
+        contact, events, states, accelerations, outputs) -> int:
+    """kernel.rk4(...) (logged as call_logged does). Bonded tyres (not unilateral, every
+    gamma_k = 1) go straight to kernel.rk4_bonded, the loop rk4 itself runs then, where
+    the model has one: the same numbers, and only that loop is compiled (rk4 compiles its
+    general loop for flying tyres as well, the larger half of a cold start)."""
+    if not unilateral and contact.min() == 1.0 and hasattr(kernel, "rk4_bonded"):
+        return call_logged(kernel, "rk4_bonded", time, state0, params, bridge, road, limits,
+                           states, accelerations, outputs)
+    return call_logged(kernel, "rk4", time, state0, params, bridge, road, limits, unilateral,
+                       contact, events, states, accelerations, outputs)
+
+
 def parameter_array(kernel: ModuleType, values: dict) -> np.ndarray:
     """The kernel's params array from {name: value}, in PARAMETER_NAMES order."""
     missing = [p for p in kernel.PARAMETER_NAMES if p not in values]
