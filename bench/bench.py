@@ -548,7 +548,7 @@ def traffic_call(t):
     states, accelerations = np.zeros((t.time.size, n)), np.zeros((t.time.size, n // 2))
     outputs = np.zeros((t.time.size, args["n_outputs"]))
     return lambda: traffic.rk4(t.time, args["state0"], args["layout"], args["params"],
-                               args["roads"], args["road_start"], args["offsets"],
+                               args["const"], args["roads"], args["road_start"], args["offsets"],
                                t.bridge_array, args["limits"], states, accelerations, outputs)
 
 

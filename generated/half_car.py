@@ -1,4 +1,4 @@
-# vbi-generated: sha256=8aabef7bde7d7148002be090c0fbad4b785c92a9b068682fac2ec3ce8c808327
+# vbi-generated: sha256=398c11897bbb1f8efafe78cb6f400cb7d86306047445e528fdf8058980194128
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -86,7 +86,7 @@ FASTMATH = set()
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "8aabef7bde7d7148002be090c0fbad4b785c92a9b068682fac2ec3ce8c808327"
+INPUT_HASH = "398c11897bbb1f8efafe78cb6f400cb7d86306047445e528fdf8058980194128"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

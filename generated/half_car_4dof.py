@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d27e479ee09fa9856cf3925ed4a449a19e1556800091436787c44bab7e56f354
+# vbi-generated: sha256=41663c32be7cad28525b98e0b300662eadd9638a905cc7e6164169ce993aacaf
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -78,7 +78,7 @@ FASTMATH = set()
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "d27e479ee09fa9856cf3925ed4a449a19e1556800091436787c44bab7e56f354"
+INPUT_HASH = "41663c32be7cad28525b98e0b300662eadd9638a905cc7e6164169ce993aacaf"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=079c93ebc0f1a05210985ad6e1aad09ae3a89b4e78a5355e1f7821816cfaf010
+# vbi-generated: sha256=79058ddd87b3c3bee0d99b0a2870dd4053be715b03e82cea24afe7b0b936e244
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -78,7 +78,7 @@ FASTMATH = set()
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "079c93ebc0f1a05210985ad6e1aad09ae3a89b4e78a5355e1f7821816cfaf010"
+INPUT_HASH = "79058ddd87b3c3bee0d99b0a2870dd4053be715b03e82cea24afe7b0b936e244"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ef29830b376422a9da81146bb394b161142df145bdfd7bff495f58d57cc3dfec
+# vbi-generated: sha256=63eca968e6f2b59ead99f1d55dd236529434a0873b4d5fe170bb57674c59a061
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -86,7 +86,7 @@ FASTMATH = set()
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "ef29830b376422a9da81146bb394b161142df145bdfd7bff495f58d57cc3dfec"
+INPUT_HASH = "63eca968e6f2b59ead99f1d55dd236529434a0873b4d5fe170bb57674c59a061"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a981727e62d1cf066aedba244fb700c07bcc99fa32a5c6c063aa70e2fc595728
+# vbi-generated: sha256=bb23d90bce3dd2a8e27a7278c29e1c4cb5cd79b51f2e21544b7be2fede20c9f9
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -64,7 +64,7 @@ FASTMATH = set()
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "a981727e62d1cf066aedba244fb700c07bcc99fa32a5c6c063aa70e2fc595728"
+INPUT_HASH = "bb23d90bce3dd2a8e27a7278c29e1c4cb5cd79b51f2e21544b7be2fede20c9f9"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

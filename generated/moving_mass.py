@@ -1,4 +1,4 @@
-# vbi-generated: sha256=759b46c79fb92d1d036ab2d81cb528ed77345ad79dbd528776d64a988582965e
+# vbi-generated: sha256=ed7a77f41e319f43d4bb6f960f1744f1b70376871bc8032bb3c673bbee6ef149
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -58,7 +58,7 @@ FASTMATH = set()
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "759b46c79fb92d1d036ab2d81cb528ed77345ad79dbd528776d64a988582965e"
+INPUT_HASH = "ed7a77f41e319f43d4bb6f960f1744f1b70376871bc8032bb3c673bbee6ef149"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5b0f424102bc286b36aa52d17a426ebe5e6d70ec2b13757001596324d44e5aac
+# vbi-generated: sha256=8cd85f10df0e5e95e6be0d011d6842b0d83f2a3d808342bf2d934785da234305
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -58,7 +58,7 @@ FASTMATH = set()
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "5b0f424102bc286b36aa52d17a426ebe5e6d70ec2b13757001596324d44e5aac"
+INPUT_HASH = "8cd85f10df0e5e95e6be0d011d6842b0d83f2a3d808342bf2d934785da234305"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=4fb429dced76e9582157dd58f6b315296210a5d68d094241e3a5ff9748debf28
+# vbi-generated: sha256=919056f32599c5a1247df3e99bcd01c1cdecc2967d99780c7ada12ac2333d8ea
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -70,7 +70,7 @@ FASTMATH = set()
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "4fb429dced76e9582157dd58f6b315296210a5d68d094241e3a5ff9748debf28"
+INPUT_HASH = "919056f32599c5a1247df3e99bcd01c1cdecc2967d99780c7ada12ac2333d8ea"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f3c082d464946ce47dabe74ed6fd56b28a1557a4bc8e76b7f84ae5bb9223c9b1
+# vbi-generated: sha256=fda844d32438bf30f4b281dd6625453996d56f6bac67d01a17ac2afc761e80d2
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -70,7 +70,7 @@ FASTMATH = set()
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "f3c082d464946ce47dabe74ed6fd56b28a1557a4bc8e76b7f84ae5bb9223c9b1"
+INPUT_HASH = "fda844d32438bf30f4b281dd6625453996d56f6bac67d01a17ac2afc761e80d2"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=77301ef4f303f2226b966edfc9850ed820962ef37c90b9196535ed94ea62a083
+# vbi-generated: sha256=fb9f4f46874172db333d8778f6b8d0322c400e410a1bf0575b8fb0393f94ff1d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2
@@ -67,7 +67,7 @@ FASTMATH = set()
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "77301ef4f303f2226b966edfc9850ed820962ef37c90b9196535ed94ea62a083"
+INPUT_HASH = "fb9f4f46874172db333d8778f6b8d0322c400e410a1bf0575b8fb0393f94ff1d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=80a10b5bc401210710cf7d439ecc6be87ab270b0b508162425a14cdfd6c3fbd2
+# vbi-generated: sha256=e2fee5d430ed6c5110e8491a74e453765b7b6b135e19512b4c31a771619085fb
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2
@@ -67,7 +67,7 @@ FASTMATH = set()
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "80a10b5bc401210710cf7d439ecc6be87ab270b0b508162425a14cdfd6c3fbd2"
+INPUT_HASH = "e2fee5d430ed6c5110e8491a74e453765b7b6b135e19512b4c31a771619085fb"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

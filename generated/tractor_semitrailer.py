@@ -1,4 +1,4 @@
-# vbi-generated: sha256=453f9a4b762f019e5160cf8f6c6c88446a1c4c993604e9dd1933f9a72e323c80
+# vbi-generated: sha256=c1aaf27199254e708509ce14fbdbbb835ce522de9f16720cc0cfcc6c999e6771
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2
@@ -89,7 +89,7 @@ FASTMATH = set()
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "453f9a4b762f019e5160cf8f6c6c88446a1c4c993604e9dd1933f9a72e323c80"
+INPUT_HASH = "c1aaf27199254e708509ce14fbdbbb835ce522de9f16720cc0cfcc6c999e6771"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

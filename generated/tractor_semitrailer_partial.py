@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5bc4153b694df69d9ef9afa4f4a12d2f97db1be62c839544d10330d52f05456e
+# vbi-generated: sha256=7d1d38af52776460ec16e02e4f1fe59c5d2b699ce401e0f51d144505c1747b5e
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2
@@ -89,7 +89,7 @@ FASTMATH = set()
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "5bc4153b694df69d9ef9afa4f4a12d2f97db1be62c839544d10330d52f05456e"
+INPUT_HASH = "7d1d38af52776460ec16e02e4f1fe59c5d2b699ce401e0f51d144505c1747b5e"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

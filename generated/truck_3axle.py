@@ -1,4 +1,4 @@
-# vbi-generated: sha256=447bfa7fb52d99d6c84714176d31c0d8c8675d926c592659ddc6057f9375bb22
+# vbi-generated: sha256=df866bc8b05d047c79293bf6c5bbaea2157ac6bea24ba35680f5add544160840
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -79,7 +79,7 @@ FASTMATH = set()
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "447bfa7fb52d99d6c84714176d31c0d8c8675d926c592659ddc6057f9375bb22"
+INPUT_HASH = "df866bc8b05d047c79293bf6c5bbaea2157ac6bea24ba35680f5add544160840"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=1fb99b57ea3937d80c82c4fdd67fe3082b08ad42e8c81dddbbc9385ff25ae6b2
+# vbi-generated: sha256=3256bf740398a114e67c4038757689bb500b7597845dc91e4973cdebaef1def8
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -79,7 +79,7 @@ FASTMATH = set()
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "1fb99b57ea3937d80c82c4fdd67fe3082b08ad42e8c81dddbbc9385ff25ae6b2"
+INPUT_HASH = "3256bf740398a114e67c4038757689bb500b7597845dc91e4973cdebaef1def8"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3

@@ -40,8 +40,10 @@ def traffic_run(crossing, direction=1, road=None):
     states = np.zeros((crossing.time.size, n))
     accelerations = np.zeros((crossing.time.size, n // 2))
     outputs = np.zeros((crossing.time.size, len(kernel.OUTPUT_NAMES)))
-    failed = traffic.rk4(crossing.time, crossing.initial_state(), layout,
-                         crossing.params[None, :].copy(), road, np.array([0, road.size]),
+    params = crossing.params[None, :].copy()
+    failed = traffic.rk4(crossing.time, crossing.initial_state(), layout, params,
+                         traffic.vehicle_constants(layout, params), road,
+                         np.array([0, road.size]),
                          np.array(crossing.offsets), crossing.bridge_array,
                          crossing.state_limits(), states, accelerations, outputs)
     assert failed == -1

@@ -102,6 +102,11 @@ def static_outputs(bridge, output_x, modal, derivative: int = 0, probes=None) ->
 class Crossing:
     """A scenario made ready for its kernel: bridge, parameters, road table, time grid."""
 
+    #: the kernel function system_matrix reads dX/dt from: "rk4" (a zero-length step: the
+    #: function run compiles anyway) or "rhs" (compiles in a tenth of the time: for a
+    #: Crossing that is never run itself, as each vehicle of a Traffic)
+    derivative_from = "rk4"
+
     def __init__(self, scenario: Scenario, model: str | None = None):
         if model is not None and model != scenario.model:
             scenario = scenario.replace(**{"vehicle.model": model})
@@ -259,7 +264,8 @@ class Crossing:
 
         Column by column (exact: the right-hand side is affine in the state), each read off a
         zero-length step of the kernel's own rk4 (its first stage is dX/dt at (t, X)), so no
-        other kernel function has to be compiled for it."""
+        other kernel function has to be compiled for it; or off kernel.rhs with the flags
+        at t (kernel.contact_flags) when derivative_from is "rhs"."""
         kernel = self.kernel
         bridge = self.bridge_array if bridge is None else bridge
         road = self.road if road is None else road
@@ -274,10 +280,18 @@ class Crossing:
 
         contact = np.ones(kernel.N_CONTACTS)
 
-        def acceleration(state):  # dX/dt = [state[nq:], this]
-            rk4(kernel, time, state, self.params, bridge, road, limits, False, contact,
-                events, states, accelerations, outputs)
-            return accelerations[0]
+        if self.derivative_from == "rhs":
+            flags, derivative = np.empty(kernel.N_CONTACTS), np.empty(size)
+            kernel.contact_flags(t, self.params, bridge, flags)
+
+            def acceleration(state):  # dX/dt = [state[nq:], this]
+                kernel.rhs(t, state, self.params, bridge, road, flags, contact, derivative)
+                return derivative[nq:]
+        else:
+            def acceleration(state):
+                rk4(kernel, time, state, self.params, bridge, road, limits, False, contact,
+                    events, states, accelerations, outputs)
+                return accelerations[0]
 
         unit = np.zeros(size)
         f = np.zeros(size)

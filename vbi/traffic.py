@@ -220,6 +220,7 @@ class Traffic:
                 crossing = Crossing(single)
             except InputError as e:
                 raise _renamed(e, i) from None
+            crossing.derivative_from = "rhs"  # its own rk4 never runs: not compiled
             self.crossings.append(crossing)
         self._check_size()
         nodes = {0.0, self.t_end}
@@ -340,8 +341,9 @@ class Traffic:
 
     # --- the kernel ---------------------------------------------------------------------
     def kernel_arguments(self) -> dict:
-        """The traffic kernel's inputs: layout, params, roads, road_start, offsets, limits,
-        and the initial state (every vehicle at rest on its road, the bridge at rest)."""
+        """The traffic kernel's inputs: layout, params, const (their terms), roads,
+        road_start, offsets, limits, and the initial state (every vehicle at rest on its
+        road, the bridge at rest)."""
         from .generated import traffic
 
         rows, params, offsets, dofs = [], [], [], [0, 0, 0]
@@ -369,7 +371,9 @@ class Traffic:
             state0[start:start + size] = c.initial_state()[:size]
             limits[start:start + size] = own[:size]
             limits[nv + n + start:nv + n + start + size] = own[size + n:2 * size + n]
-        return dict(layout=np.array(rows, dtype=np.int64), params=padded,
+        layout = np.array(rows, dtype=np.int64)
+        return dict(layout=layout, params=padded,
+                    const=traffic.vehicle_constants(layout, padded),
                     roads=np.concatenate(self.roads), road_start=road_start.astype(np.int64),
                     offsets=np.array(offsets), limits=limits, state0=state0,
                     n_outputs=dofs[1])
@@ -390,9 +394,9 @@ class Traffic:
         accelerations = np.zeros((time.size, n // 2))
         outputs = np.zeros((time.size, args["n_outputs"]))
         failed = call_logged(traffic, "rk4", time, args["state0"], args["layout"],
-                             args["params"], args["roads"], args["road_start"],
-                             args["offsets"], self.bridge_array, args["limits"], states,
-                             accelerations, outputs)
+                             args["params"], args["const"], args["roads"],
+                             args["road_start"], args["offsets"], self.bridge_array,
+                             args["limits"], states, accelerations, outputs)
         check_steps(failed, time)
         return self._result(args, states, accelerations, outputs)
 
