@@ -149,6 +149,8 @@ def environment():
           f"{os.environ.get('NUMBA_CACHE_DIR', '(default)')}")
     print("timings: thread CPU time unless a line says wall; ratios paired round by round, "
           "median (min)")
+    if timing.BYTECODE_WAS_OFF:
+        print(timing.BYTECODE_NOTE)
     if load[0] > 0.5 * usable:
         print(f"NOTE: load average {load[0]:.2f} on {usable} CPUs: other work is running; "
               "absolute times are noisy, read the paired ratios.")

@@ -182,6 +182,8 @@ def main() -> int:
           f"load average {load[0]:.2f}")
     if load[0] > 0.5:
         print("NOTE: the machine is busy; the ratios are the numbers to trust")
+    if timing.BYTECODE_WAS_OFF:
+        print(timing.BYTECODE_NOTE)
 
     cases = scenarios(args.cases)
     crossings = batch.prepare(cases, cores)

@@ -33,6 +33,13 @@ from dataclasses import dataclass, field
 #: clocks of an in-process sample (s): the calling thread's CPU, the process's CPU, wall
 CLOCKS = ("thread", "process", "wall")
 
+#: the fresh processes timed here run as a user's do, with Python's default of caching
+#: bytecode: True if this environment had turned that off (PYTHONDONTWRITEBYTECODE, which
+#: makes every start compile the imported modules' source again), now removed for them
+BYTECODE_WAS_OFF = os.environ.pop("PYTHONDONTWRITEBYTECODE", None) is not None
+BYTECODE_NOTE = ("NOTE: PYTHONDONTWRITEBYTECODE was set here; the timed fresh processes run "
+                 "without it (Python's default: imported modules' bytecode cached)")
+
 
 def _now() -> tuple[int, int, int]:
     return time.thread_time_ns(), time.process_time_ns(), time.perf_counter_ns()
