@@ -12,6 +12,7 @@ import pytest
 
 from vbi.crossing import Crossing
 from vbi.generated import traffic
+from vbi.kernels import rk4
 from vbi.params import Scenario
 
 BRIDGES = {"analytic": {}, "FE": {"bridge.method": "fe"}}
@@ -23,10 +24,11 @@ def single_run(crossing):
     states = np.zeros((crossing.time.size, n))
     accelerations = np.zeros((crossing.time.size, n // 2))
     outputs = np.zeros((crossing.time.size, len(kernel.OUTPUT_NAMES)))
-    failed = kernel.rk4(crossing.time, crossing.initial_state(), crossing.params,
-                        crossing.bridge_array, crossing.road, crossing.state_limits(), False,
-                        np.ones(kernel.N_CONTACTS), np.full((1, 4), np.nan), states,
-                        accelerations, outputs)
+    # kernel.rk4 as Crossing.run calls it (bonded tyres: its fused loop alone is compiled)
+    failed = rk4(kernel, crossing.time, crossing.initial_state(), crossing.params,
+                 crossing.bridge_array, crossing.road, crossing.state_limits(), False,
+                 np.ones(kernel.N_CONTACTS), np.full((1, 4), np.nan), states, accelerations,
+                 outputs)
     assert failed == -1
     return states, accelerations, outputs
 
