@@ -272,12 +272,6 @@ class Crossing:
         n_modes = self.n_modes if n_modes is None else n_modes
         nq = kernel.N_VEHICLE + n_modes
         size = 2 * nq
-        time = np.array([t, t])
-        states, accelerations = np.empty((2, size)), np.empty((2, nq))
-        outputs = np.empty((2, len(kernel.OUTPUT_NAMES)))
-        limits = np.full(size, np.inf)
-        events = np.full((1, 4), np.nan)
-
         contact = np.ones(kernel.N_CONTACTS)
 
         if self.derivative_from == "rhs":
@@ -288,6 +282,12 @@ class Crossing:
                 kernel.rhs(t, state, self.params, bridge, road, flags, contact, derivative)
                 return derivative[nq:]
         else:
+            time = np.array([t, t])
+            states, accelerations = np.empty((2, size)), np.empty((2, nq))
+            outputs = np.empty((2, len(kernel.OUTPUT_NAMES)))
+            limits = np.full(size, np.inf)
+            events = np.full((1, 4), np.nan)
+
             def acceleration(state):
                 rk4(kernel, time, state, self.params, bridge, road, limits, False, contact,
                     events, states, accelerations, outputs)
