@@ -7,8 +7,9 @@ A report, not a test (exit 0 whatever the verdicts). The paper's scenario (half 
 one road realisation per case (seeds 1..N), all metrics of `vbi sweep` per case. Rates
 in crossings per second, best (and median) of interleaved repeats, all in this run:
 
-1. batched kernel: `vbi.batch.integrate` (rk4_batch) on prepared, packed cases, with
-   numba.set_num_threads(1) and (2); target: 2 threads / 1 thread >= 1.8.
+1. batched kernel: `vbi.batch.integrate` (each case's crossing_metrics, on threads) on
+   prepared, packed cases, with numba.set_num_threads(1) and (2); target: 2 threads / 1
+   thread >= 1.8.
 2. the sweep's pipeline: `vbi.batch.prepare` (one Crossing per case: validation,
    step-size checks, road table, grid, on 2 threads) + `vbi.batch.run`.
 3. a Python loop over the single-case path, as a user writes it:
@@ -177,8 +178,7 @@ def main() -> int:
     args = parser.parse_args()
     cores = len(os.sched_getaffinity(0))
     load = os.getloadavg()
-    print(f"python {platform.python_version()}, numba {numba.__version__} "
-          f"(threading layer after the first call below), {cores} CPUs, "
+    print(f"python {platform.python_version()}, numba {numba.__version__}, {cores} CPUs, "
           f"load average {load[0]:.2f}")
     if load[0] > 0.5:
         print("NOTE: the machine is busy; the ratios are the numbers to trust")
@@ -190,8 +190,8 @@ def main() -> int:
     kernel = crossings[0].kernel
     packed = batch.pack(crossings)
     batch.integrate(kernel, packed)  # load or compile the kernels
-    print(f"threading layer: {numba.threading_layer()}; {crossings[0].time.size - 1} RK4 steps "
-          f"per crossing; {args.cases} cases per batch")
+    print(f"{crossings[0].time.size - 1} RK4 steps per crossing; {args.cases} cases per batch "
+          "(threads of Python's ThreadPoolExecutor, the kernel without the GIL)")
 
     def kernel_run(threads):
         def call():  # integrate overwrites only the metrics and failures of `packed`

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=bb23d90bce3dd2a8e27a7278c29e1c4cb5cd79b51f2e21544b7be2fede20c9f9
+# vbi-generated: sha256=98845971a0b82e2b1bbb2f73ab175edf08444fd4dcc3093cdc8dbbc82db577a2
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -40,8 +40,9 @@ uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
 Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
 rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
-contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
-metrics only) over crossing_metrics.
+contact_flags, contact_shapes, road_at, shape_at; crossing_metrics (one crossing's
+metrics, no histories, without the GIL: vbi.batch runs it on threads) and rk4_batch (many
+crossings per call over it, numba prange).
 """
 
 import numba
@@ -64,7 +65,7 @@ FASTMATH = set()
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "bb23d90bce3dd2a8e27a7278c29e1c4cb5cd79b51f2e21544b7be2fede20c9f9"
+INPUT_HASH = "98845971a0b82e2b1bbb2f73ab175edf08444fd4dcc3093cdc8dbbc82db577a2"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -1220,7 +1221,7 @@ def batch_metric_names(weighted, n_probes):
     return tuple(names)
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
 def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilateral, sos,
                      fs_hz, weighted, metrics):
     """One crossing's metrics (order of batch_metric_names) without keeping its histories.
@@ -1390,7 +1391,9 @@ def rk4_batch(times, time_start, states0, state_start, params, bridges, bridge_s
     sections sos[i] (per weighted DOF) at fs_hz[i]; its metrics into metrics[i], -1 or its
     failing step into failed[i]. Cases share nothing, so a case's metrics depend neither on
     the others nor on the number of threads. Runs without the GIL: the caller's other
-    threads go on meanwhile.
+    threads go on meanwhile. (vbi.batch calls crossing_metrics per case from threads
+    instead, the same numbers: this parallel loop's first compilation, which links and
+    re-optimises every function below it, costs 15-30 s per model.)
     """
     for i in numba.prange(params.shape[0]):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - N_VEHICLE

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=8cd85f10df0e5e95e6be0d011d6842b0d83f2a3d808342bf2d934785da234305
+# vbi-generated: sha256=6bd219a7aab01e337eb668bcbae9210a67c07354423bd6a9c29f512999b09a44
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -40,8 +40,9 @@ Road table (flat float64 array): [x0, h, r(x0), r'(x0), r(x0+h), r'(x0+h), ...],
 uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
 Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
-contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
-metrics only) over crossing_metrics.
+contact_flags, contact_shapes, road_at, shape_at; crossing_metrics (one crossing's
+metrics, no histories, without the GIL: vbi.batch runs it on threads) and rk4_batch (many
+crossings per call over it, numba prange).
 """
 
 import numba
@@ -58,7 +59,7 @@ FASTMATH = set()
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "8cd85f10df0e5e95e6be0d011d6842b0d83f2a3d808342bf2d934785da234305"
+INPUT_HASH = "6bd219a7aab01e337eb668bcbae9210a67c07354423bd6a9c29f512999b09a44"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -798,7 +799,7 @@ def batch_metric_names(weighted, n_probes):
     return tuple(names)
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
 def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilateral, sos,
                      fs_hz, weighted, metrics):
     """One crossing's metrics (order of batch_metric_names) without keeping its histories.
@@ -968,7 +969,9 @@ def rk4_batch(times, time_start, states0, state_start, params, bridges, bridge_s
     sections sos[i] (per weighted DOF) at fs_hz[i]; its metrics into metrics[i], -1 or its
     failing step into failed[i]. Cases share nothing, so a case's metrics depend neither on
     the others nor on the number of threads. Runs without the GIL: the caller's other
-    threads go on meanwhile.
+    threads go on meanwhile. (vbi.batch calls crossing_metrics per case from threads
+    instead, the same numbers: this parallel loop's first compilation, which links and
+    re-optimises every function below it, costs 15-30 s per model.)
     """
     for i in numba.prange(params.shape[0]):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - N_VEHICLE

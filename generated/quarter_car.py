@@ -1,4 +1,4 @@
-# vbi-generated: sha256=919056f32599c5a1247df3e99bcd01c1cdecc2967d99780c7ada12ac2333d8ea
+# vbi-generated: sha256=9b9e19e03d0de35356736e8f3eaf5cf21fe0aba63c6dcee38b5d9a91be5d517f
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -46,8 +46,9 @@ uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
 Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
 rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
-contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
-metrics only) over crossing_metrics.
+contact_flags, contact_shapes, road_at, shape_at; crossing_metrics (one crossing's
+metrics, no histories, without the GIL: vbi.batch runs it on threads) and rk4_batch (many
+crossings per call over it, numba prange).
 """
 
 import numba
@@ -70,7 +71,7 @@ FASTMATH = set()
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "919056f32599c5a1247df3e99bcd01c1cdecc2967d99780c7ada12ac2333d8ea"
+INPUT_HASH = "9b9e19e03d0de35356736e8f3eaf5cf21fe0aba63c6dcee38b5d9a91be5d517f"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -1429,7 +1430,7 @@ def batch_metric_names(weighted, n_probes):
     return tuple(names)
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
 def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilateral, sos,
                      fs_hz, weighted, metrics):
     """One crossing's metrics (order of batch_metric_names) without keeping its histories.
@@ -1599,7 +1600,9 @@ def rk4_batch(times, time_start, states0, state_start, params, bridges, bridge_s
     sections sos[i] (per weighted DOF) at fs_hz[i]; its metrics into metrics[i], -1 or its
     failing step into failed[i]. Cases share nothing, so a case's metrics depend neither on
     the others nor on the number of threads. Runs without the GIL: the caller's other
-    threads go on meanwhile.
+    threads go on meanwhile. (vbi.batch calls crossing_metrics per case from threads
+    instead, the same numbers: this parallel loop's first compilation, which links and
+    re-optimises every function below it, costs 15-30 s per model.)
     """
     for i in numba.prange(params.shape[0]):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - N_VEHICLE

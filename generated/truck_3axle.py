@@ -1,4 +1,4 @@
-# vbi-generated: sha256=df866bc8b05d047c79293bf6c5bbaea2157ac6bea24ba35680f5add544160840
+# vbi-generated: sha256=edd9566e4213b013c733b41e6a1891b49134017be6f2677911c6b29f3310c505
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -55,8 +55,9 @@ uniform grid in m read by cubic Hermite interpolation (`road_at`).
 
 Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
 rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
-contact_flags, contact_shapes, road_at, shape_at; rk4_batch (many crossings per call,
-metrics only) over crossing_metrics.
+contact_flags, contact_shapes, road_at, shape_at; crossing_metrics (one crossing's
+metrics, no histories, without the GIL: vbi.batch runs it on threads) and rk4_batch (many
+crossings per call over it, numba prange).
 """
 
 import numba
@@ -79,7 +80,7 @@ FASTMATH = set()
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "df866bc8b05d047c79293bf6c5bbaea2157ac6bea24ba35680f5add544160840"
+INPUT_HASH = "edd9566e4213b013c733b41e6a1891b49134017be6f2677911c6b29f3310c505"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
@@ -2173,7 +2174,7 @@ def batch_metric_names(weighted, n_probes):
     return tuple(names)
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
 def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilateral, sos,
                      fs_hz, weighted, metrics):
     """One crossing's metrics (order of batch_metric_names) without keeping its histories.
@@ -2343,7 +2344,9 @@ def rk4_batch(times, time_start, states0, state_start, params, bridges, bridge_s
     sections sos[i] (per weighted DOF) at fs_hz[i]; its metrics into metrics[i], -1 or its
     failing step into failed[i]. Cases share nothing, so a case's metrics depend neither on
     the others nor on the number of threads. Runs without the GIL: the caller's other
-    threads go on meanwhile.
+    threads go on meanwhile. (vbi.batch calls crossing_metrics per case from threads
+    instead, the same numbers: this parallel loop's first compilation, which links and
+    re-optimises every function below it, costs 15-30 s per model.)
     """
     for i in numba.prange(params.shape[0]):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - N_VEHICLE

@@ -1,4 +1,5 @@
-"""The batched kernel (rk4_batch via vbi.batch) against the single-case path and closed forms."""
+"""The batched path (vbi.batch: crossing_metrics per case on threads; the kernels' rk4_batch)
+against the single-case path and closed forms."""
 
 import numba
 import numpy as np
@@ -105,6 +106,23 @@ def test_metrics_do_not_depend_on_chunk_order_or_threads(crossings):
     for i in range(n):
         for column, values in alone[i].items():
             assert values[0] == together[column][n - 1 - i], (i, column)  # bit for bit
+
+
+def test_rk4_batch_equals_the_threaded_path_bit_for_bit(crossings):
+    """The generated rk4_batch (one numba prange call, for people importing the kernels)
+    gives the metrics and failures of vbi.batch.integrate (crossing_metrics per case on
+    threads), bit for bit: the total-reading cases (sine bridge, one to eight modes, one
+    window and several)."""
+    kernel = crossings[0].kernel
+    same = [c for c in crossings if c.kernel is kernel]
+    assert len(same) == 5
+    threaded = batch.pack(same)
+    batch.integrate(kernel, threaded)
+    parallel = batch.pack(same)
+    kernel.rk4_batch(*parallel)
+    np.testing.assert_array_equal(parallel[-1], threaded[-1])
+    np.testing.assert_array_equal(parallel[-2], threaded[-2])
+    assert (threaded[-1] == -1).all() and np.isfinite(threaded[-2]).all()
 
 
 def influence_midspan(xi, L, EI):

@@ -1,11 +1,13 @@
-"""Many crossings in one call of the generated batched kernel, metrics only.
+"""Many crossings through the generated kernels' crossing_metrics, metrics only.
 
 Each case is made ready by `vbi.crossing.Crossing` (the validation and step-size
 checks of a single run, its road table, time grid and initial state); the cases are
-packed into flat arrays and integrated by the kernel's `rk4_batch`, in parallel over
-cores (numba prange, one case per thread at a time), which calls the single-case
-`rk4` and keeps running metrics instead of histories. So a case's metrics are those
-of `Crossing(scenario).run()`, whatever the chunk or the number of threads.
+packed into flat arrays and integrated by the kernel's `crossing_metrics`, in parallel
+over numba.get_num_threads() threads (one case per thread at a time; the kernel runs
+without the GIL), which calls the single-case `rk4` and keeps running metrics instead
+of histories (the kernel's `rk4_batch` does the same in one prange call). So a case's
+metrics are those of `Crossing(scenario).run()`, whatever the chunk or the number of
+threads.
 
 Metrics (columns with units):
 - accelerations: peak |p''| and RMS p'' of each vehicle DOF (seats, body bounce and
@@ -24,7 +26,6 @@ from __future__ import annotations
 
 import functools
 import importlib
-import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
@@ -41,10 +42,6 @@ from .summary import sampling_rate
 IDENTITY_SECTION = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 #: an extra column derived from the kernel's metrics: any tyre force below zero
 LIFT_OFF = "lift_off [-]"
-
-# the workqueue threading layer aborts on parallel kernels launched from two threads at once
-_KERNEL_LOCK = threading.Lock()
-
 
 def comfort_channels(kernel) -> list[tuple[int, str]]:
     """(index in VEHICLE_DOFS, ISO 2631-1 weighting) of each of the model's comfort points."""
@@ -238,14 +235,27 @@ def pack(crossings) -> tuple:
 
 
 def integrate(kernel, arguments) -> np.ndarray:
-    """rk4_batch on packed arguments (dynamic scheduling, one case at a time per thread);
-    the metrics array, or SimulationError naming the first failed case."""
-    with _KERNEL_LOCK:
-        previous = numba.set_parallel_chunksize(1)
-        try:
-            kernel.rk4_batch(*arguments)
-        finally:
-            numba.set_parallel_chunksize(previous)
+    """The kernel's crossing_metrics for each case of packed arguments (those of its
+    rk4_batch, the same numbers), on numba.get_num_threads() threads, one case at a time
+    per thread (the kernel runs without the GIL); the metrics array, or SimulationError
+    naming the first failed case. Threads rather than rk4_batch's prange: the parallel
+    loop's first compilation links and re-optimises every kernel it calls (15 to 30 s per
+    model, cold), and this path never compiles it."""
+    (times, time_start, states0, state_start, params, bridges, bridge_start, probes,
+     probe_start, roads, road_start, limits, unilateral, sos, fs_hz, weighted, metrics,
+     failed) = arguments
+
+    def one(i):
+        n_modes = (state_start[i + 1] - state_start[i]) // 2 - kernel.N_VEHICLE
+        rows = (probe_start[i + 1] - probe_start[i]) // max(n_modes, 1)
+        failed[i] = kernel.crossing_metrics(
+            times[time_start[i]:time_start[i + 1]], states0[state_start[i]:state_start[i + 1]],
+            params[i], bridges[bridge_start[i]:bridge_start[i + 1]],
+            probes[probe_start[i]:probe_start[i + 1]].reshape((rows, n_modes)),
+            roads[road_start[i]:road_start[i + 1]], limits[state_start[i]:state_start[i + 1]],
+            unilateral[i], sos[i], fs_hz[i], weighted, metrics[i])
+
+    _map(one, range(len(params)), min(numba.get_num_threads(), len(params)))
     metrics, failed = arguments[-2], arguments[-1]
     bad = np.flatnonzero(failed != -1)
     if bad.size:
