@@ -269,15 +269,20 @@ def test_a_vehicles_system_matrix_from_rhs_is_the_one_from_rk4(model):
     """A Traffic reads each vehicle's A(t), f(t) (static state, stability bounds) off
     kernel.rhs rather than a zero-length rk4 step (so the vehicle's own rk4 is never
     compiled): the two agree to round-off mid-crossing, with both contacts of the half car
-    on the bridge over a class C road, and with the moving mass riding on the beam."""
+    on the bridge over a class C road, and with the moving mass riding on the beam. The
+    static contact forces (from kernel.outputs, or off the zero-length rk4 step on the road
+    alone) are the same bits."""
     crossing = Crossing(params.Scenario().replace(
         **{"vehicle.model": model, "road.class": "C"}).validate())
     t = 0.5 * crossing.t_end
     assert np.all((crossing.contact_positions(np.array([t])) > 0)
                   & (crossing.contact_positions(np.array([t])) < L))
     A_rk4, f_rk4 = crossing.system_matrix(t)
+    static_rk4 = crossing.static_contact_forces()
     crossing.derivative_from = "rhs"
     A_rhs, f_rhs = crossing.system_matrix(t)
+    np.testing.assert_array_equal(crossing.static_contact_forces(), static_rk4)
+    assert static_rk4.min() > 0  # the weight on every contact
     assert np.abs(A_rhs - A_rk4).max() <= 1e-12 * np.abs(A_rk4).max()
     assert np.abs(f_rhs - f_rk4).max() <= 1e-12 * np.abs(f_rk4).max()
     assert np.abs(f_rk4[crossing.kernel.N_VEHICLE:]).max() > 0  # the road and gravity act

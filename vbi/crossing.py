@@ -282,16 +282,10 @@ class Crossing:
                 kernel.rhs(t, state, self.params, bridge, road, flags, contact, derivative)
                 return derivative[nq:]
         else:
-            time = np.array([t, t])
-            states, accelerations = np.empty((2, size)), np.empty((2, nq))
-            outputs = np.empty((2, len(kernel.OUTPUT_NAMES)))
-            limits = np.full(size, np.inf)
-            events = np.full((1, 4), np.nan)
+            first_stage = self._first_stage(t, size, bridge, road)
 
             def acceleration(state):
-                rk4(kernel, time, state, self.params, bridge, road, limits, False, contact,
-                    events, states, accelerations, outputs)
-                return accelerations[0]
+                return first_stage(state)[0]
 
         unit = np.zeros(size)
         f = np.zeros(size)
@@ -305,15 +299,39 @@ class Crossing:
             unit[j] = 0.0
         return A, f
 
+    def _first_stage(self, t: float, size: int, bridge, road):
+        """state -> (accelerations, outputs) at (t, state), every tyre on the road, Lambda_k
+        from the contacts' positions at t: the first stage of a zero-length step of the
+        kernel's own rk4 (what `run` compiles anyway); the arrays are reused by each call."""
+        kernel = self.kernel
+        time = np.array([t, t])
+        states, accelerations = np.empty((2, size)), np.empty((2, size // 2))
+        outputs = np.empty((2, len(kernel.OUTPUT_NAMES)))
+        limits, events = np.full(size, np.inf), np.full((1, 4), np.nan)
+        contact = np.ones(kernel.N_CONTACTS)
+
+        def first_stage(state):
+            rk4(kernel, time, state, self.params, bridge, road, limits, False, contact,
+                events, states, accelerations, outputs)
+            return accelerations[0], outputs[0]
+        return first_stage
+
     def static_contact_forces(self) -> np.ndarray:
         """Contact forces of the vehicle at rest on a rigid, smooth road, N (the kernel's
-        CONTACT_FORCES outputs): the static axle loads f_s1, f_s2 of eq. (3) for the half
-        car."""
+        CONTACT_FORCES outputs at t = 0, X = 0, no contact on the bridge): the static axle
+        loads f_s1, f_s2 of eq. (3) for the half car. From kernel.outputs when A(t) is read
+        off kernel.rhs, else off a zero-length rk4 step on the road alone (no other kernel
+        function compiled for it)."""
         kernel, n = self.kernel, 2 * (self.kernel.N_VEHICLE + self.n_modes)
-        out = np.empty(len(kernel.OUTPUT_NAMES))
         smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
-        kernel.outputs(0.0, np.zeros(n), self.params, self.bridge_array, smooth,
-                       np.zeros(kernel.N_CONTACTS), np.ones(kernel.N_CONTACTS), out)
+        if self.derivative_from == "rhs":
+            out = np.empty(len(kernel.OUTPUT_NAMES))
+            kernel.outputs(0.0, np.zeros(n), self.params, self.bridge_array, smooth,
+                           np.zeros(kernel.N_CONTACTS), np.ones(kernel.N_CONTACTS), out)
+        else:  # on the road alone (no modes): as initial_state
+            size = 2 * kernel.N_VEHICLE
+            alone = _vehicle_alone_bridge(self.bridge.length)
+            out = self._first_stage(0.0, size, alone, smooth)(np.zeros(size))[1]
         return out[[kernel.OUTPUT_NAMES.index(name) for name in kernel.CONTACT_FORCES]]
 
     def contact_positions(self, time=None) -> np.ndarray:
