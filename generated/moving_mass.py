@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a660b76fd207f2427c5925d082ca7931985f1f2c0ae5d7edf300902353301c19
+# vbi-generated: sha256=60a33766fdfba42b9f8406da3bde84bcaa9681da77f8af9bff22904bb2c29c79
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -42,7 +42,7 @@ uniform grid in m read by cubic Hermite interpolation (`road_at`).
 Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
 contact_flags, contact_shapes, road_at, shape_at; crossing_metrics (one crossing's
 metrics, no histories, without the GIL: vbi.batch runs it on threads) and rk4_batch (many
-crossings per call over it, numba prange).
+crossings per call over crossing_metrics, numba prange).
 """
 
 import numba
@@ -59,7 +59,7 @@ FASTMATH = set()
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "a660b76fd207f2427c5925d082ca7931985f1f2c0ae5d7edf300902353301c19"
+INPUT_HASH = "60a33766fdfba42b9f8406da3bde84bcaa9681da77f8af9bff22904bb2c29c79"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=6bd219a7aab01e337eb668bcbae9210a67c07354423bd6a9c29f512999b09a44
+# vbi-generated: sha256=bc31a71d6e2f4f8d0884907c50f2dd0b3cb38daacf531c0a9fcb76d700bb31fc
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -42,7 +42,7 @@ uniform grid in m read by cubic Hermite interpolation (`road_at`).
 Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
 contact_flags, contact_shapes, road_at, shape_at; crossing_metrics (one crossing's
 metrics, no histories, without the GIL: vbi.batch runs it on threads) and rk4_batch (many
-crossings per call over it, numba prange).
+crossings per call over crossing_metrics, numba prange).
 """
 
 import numba
@@ -59,7 +59,7 @@ FASTMATH = set()
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "6bd219a7aab01e337eb668bcbae9210a67c07354423bd6a9c29f512999b09a44"
+INPUT_HASH = "bc31a71d6e2f4f8d0884907c50f2dd0b3cb38daacf531c0a9fcb76d700bb31fc"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

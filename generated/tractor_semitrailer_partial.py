@@ -1,4 +1,4 @@
-# vbi-generated: sha256=09c530e4a4e74d287510b07c7d638050b696e356e6d72bc5d01ef0e62c65690b
+# vbi-generated: sha256=f153e2a3fb115decaf4ec934a0e19f2cf3dcb7260a2ec8632169b82a006a42f9
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2
@@ -66,8 +66,9 @@ uniform grid in m read by cubic Hermite interpolation (`road_at`).
 Functions: rhs, outputs, rk4 (fixed-step RK4, bonded or unilateral tyres),
 rk4_bonded (rk4's fused loop for bonded tyres alone, quicker to compile),
 contact_flags, contact_shapes, road_at, shape_at; crossing_metrics (one crossing's
-metrics, no histories, without the GIL: vbi.batch runs it on threads) and rk4_batch (many
-crossings per call over it, numba prange).
+metrics, no histories, without the GIL: vbi.batch runs it on threads),
+crossing_metrics_bonded (the same through rk4_bonded alone) and rk4_batch (many
+crossings per call over crossing_metrics, numba prange).
 """
 
 import numba
@@ -90,7 +91,7 @@ FASTMATH = set()
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "09c530e4a4e74d287510b07c7d638050b696e356e6d72bc5d01ef0e62c65690b"
+INPUT_HASH = "f153e2a3fb115decaf4ec934a0e19f2cf3dcb7260a2ec8632169b82a006a42f9"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -3108,6 +3109,153 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
         events[:, 0] = numpy.nan
         failed = rk4(time[start:start + m + 1], x, params, bridge, road, limits, unilateral,
                      contact, events, states[:m + 1], accelerations[:m + 1], forces[:m + 1])
+        if failed != -1:
+            metrics[:] = numpy.nan
+            return failed if failed < 0 else start + failed
+        for e in range(WINDOW_EVENTS):
+            if not numpy.isfinite(events[e, 0]):
+                break
+            k = int(events[e, 1])
+            if events[e, 2] < 0.0:
+                lift_offs[k] += 1.0
+                left_road[k] = events[e, 0]
+            else:
+                airborne_time[k] += events[e, 0] - left_road[k]
+        for r in range(m + 1 if last else m):
+            for j in range(N_VEHICLE):
+                a_j = accelerations[r, j]
+                peak[j] = max(peak[j], abs(a_j))
+                square[j] += a_j * a_j
+            for w in range(n_weighted):
+                x_cur = accelerations[r, weighted[w]]
+                for s in range(n_sections):
+                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
+                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                             + filter_state[w, s, 1])
+                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                    x_cur = x_new
+                weighted_square[w] += x_cur * x_cur
+                weighted_fourth[w] += x_cur ** 4
+            for k in range(N_CONTACTS):
+                lowest[k] = min(lowest[k], forces[r, k])
+            for o in range(n_probes):
+                y = 0.0
+                for j in range(n_modes):
+                    y += probes[o, j] * states[r, N_VEHICLE + j]
+                deflection_peak[o] = max(deflection_peak[o], abs(y))
+            # the static deflection from the contacts on the bridge only: one off it adds
+            # static[k] * (+-0) to each mode's load, which changes no sum (the loads start
+            # at +0); with none on it, y_static = +-0 leaves the peaks as they are.
+            t = time[start + r]
+            n_on = 0
+            for k in range(N_CONTACTS):
+                xi = contact_position(t, params, k)
+                if 0.0 < xi < bridge[0]:
+                    on[n_on] = k
+                    n_on += 1
+                    shape_at(xi, bridge, phi[k], dphi[k])
+            if n_on == 0:
+                continue
+            for j in range(n_modes):
+                load = 0.0
+                for i in range(n_on):
+                    k = on[i]
+                    load += static[k] * phi[k, j]
+                loads[j] = load
+            for o in range(n_probes):
+                y_static = 0.0
+                for j in range(n_modes):
+                    y_static -= probes[o, j] * loads[j] / bridge[HEADER + j]
+                static_peak[o] = max(static_peak[o], abs(y_static))
+        if last:
+            break
+        for i in range(n):
+            x[i] = states[m, i]
+        start += m
+    for k in range(N_CONTACTS):
+        if contact[k] == 0.0:  # still off the road at the end
+            airborne_time[k] += time[n_steps] - left_road[k]
+    samples = n_steps + 1
+    i = 0
+    for j in range(N_VEHICLE):
+        metrics[i] = peak[j]
+        i += 1
+    for j in range(N_VEHICLE):
+        metrics[i] = numpy.sqrt(square[j] / samples)
+        i += 1
+    for w in range(n_weighted):
+        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
+        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
+        i += 2
+    for k in range(N_CONTACTS):
+        metrics[i] = lowest[k]
+        metrics[i + N_CONTACTS] = lift_offs[k]
+        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
+        i += 1
+    i += 2 * N_CONTACTS
+    for o in range(n_probes):
+        metrics[i] = deflection_peak[o]
+        metrics[i + 1] = static_peak[o]
+        i += 2
+    return -1
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
+def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, sos, fs_hz,
+                            weighted, metrics):
+    """crossing_metrics with every tyre on the road (not unilateral): the same numbers,
+    through rk4_bonded alone (what rk4 runs then), so rk4's general loop for flying tyres
+    and kernel.outputs are not compiled for it (vbi.batch calls it for bonded cases)."""
+    n = state0.shape[0]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    n_steps = time.shape[0] - 1
+    n_weighted = weighted.shape[0]
+    n_sections = sos.shape[1]
+    n_probes = probes.shape[0]
+    n_all = int(bridge[1])
+    window = min(WINDOW_STEPS, n_steps)
+    states = numpy.empty((window + 1, n))
+    accelerations = numpy.empty((window + 1, nq))
+    forces = numpy.empty((window + 1, 5))
+    events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
+    contact = numpy.ones(N_CONTACTS)
+    # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
+    smooth = numpy.zeros(6)
+    smooth[1] = 1.0
+    # (X = 0 on the road alone, no modes: a zero-length step of rk4_bonded, as
+    # Crossing.static_contact_forces)
+    alone = numpy.zeros(HEADER)
+    alone[0] = bridge[0]
+    rest = numpy.zeros((2, 5))
+    rk4_bonded(numpy.zeros(2), numpy.zeros(2 * N_VEHICLE), params, alone, smooth,
+               numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
+               numpy.empty((2, N_VEHICLE)), rest)
+    static = rest[0]
+    phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
+    on = numpy.empty(N_CONTACTS, dtype=numpy.int64)
+    loads = numpy.empty(n_modes)
+    # running metrics
+    peak = numpy.zeros(N_VEHICLE)
+    square = numpy.zeros(N_VEHICLE)
+    filter_state = numpy.zeros((n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros(n_weighted)
+    weighted_fourth = numpy.zeros(n_weighted)
+    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    lift_offs = numpy.zeros(N_CONTACTS)
+    airborne_time = numpy.zeros(N_CONTACTS)
+    left_road = numpy.zeros(N_CONTACTS)
+    deflection_peak = numpy.zeros(n_probes)
+    static_peak = numpy.zeros(n_probes)
+    x = state0.copy()
+    start = 0
+    while True:
+        m = min(window, n_steps - start)
+        last = start + m == n_steps
+        events[:, 0] = numpy.nan
+        failed = rk4_bonded(time[start:start + m + 1], x, params, bridge, road, limits,
+                            states[:m + 1], accelerations[:m + 1], forces[:m + 1])
         if failed != -1:
             metrics[:] = numpy.nan
             return failed if failed < 0 else start + failed

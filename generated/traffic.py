@@ -1,4 +1,4 @@
-# vbi-generated: sha256=7596ebb0ba76e2541b8d1296681d4c1d3c709471742ccfa00f1e14281788106b
+# vbi-generated: sha256=ef15cc9fa243c69d893775a0115e1d6dd54aba60db2b00dc83e885ee04b5bd19
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with bridge_road.py.j2)
@@ -40,7 +40,7 @@ import numpy
 # give the same numbers in every process, so every operation is the IEEE one written here.
 FASTMATH = set()
 
-INPUT_HASH = "7596ebb0ba76e2541b8d1296681d4c1d3c709471742ccfa00f1e14281788106b"
+INPUT_HASH = "ef15cc9fa243c69d893775a0115e1d6dd54aba60db2b00dc83e885ee04b5bd19"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

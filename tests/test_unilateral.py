@@ -165,3 +165,28 @@ def test_rk4_keeps_its_order_through_the_switches(pothole):
                    [np.abs(i - instants_ref).max() for _, i in runs]):
         orders = [math.log2(errors[k] / errors[k + 1]) for k in range(2)]
         assert all(order >= 3.5 for order in orders), (errors, orders)
+
+
+def test_the_batched_metrics_count_the_flights_of_the_single_run(pothole):
+    """vbi.batch in one call: the unilateral case through crossing_metrics (rk4's general
+    loop), the bonded one through crossing_metrics_bonded (the fused loop); each against
+    its own run's histories: lift-offs and time off the road per tyre (from the run's
+    switch events), minimum tyre force and peak body acceleration."""
+    from vbi import batch
+
+    crossings = [Crossing(scenario(pothole)), Crossing(scenario(pothole, "bonded"))]
+    table = batch.run(crossings)
+    for i, crossing in enumerate(crossings):
+        result = crossing.run()
+        reported = contact_events(result)
+        for k in (1, 2):
+            flights = reported.get(k - 1, {"lift_offs": 0, "airborne_s": 0.0})
+            assert table[f"tyre_force_{k}_lift_offs [-]"][i] == flights["lift_offs"]
+            assert table[f"tyre_force_{k}_airborne [s]"][i] == pytest.approx(
+                flights["airborne_s"], rel=1e-12, abs=1e-15)
+            assert table[f"tyre_force_{k}_min [N]"][i] == pytest.approx(
+                result[f"tyre_force_{k}"].min(), rel=1e-12)
+        assert table["y_a_ddot_peak [m/s^2]"][i] == pytest.approx(
+            np.abs(result["y_a_ddot"]).max(), rel=1e-12)
+    assert list(table["tyre_force_1_lift_offs [-]"]) == [1.0, 0.0]  # the bonded tyre pulls
+    assert table["tyre_force_1_min [N]"][1] < 0 == table["tyre_force_1_min [N]"][0]

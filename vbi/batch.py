@@ -236,24 +236,32 @@ def pack(crossings) -> tuple:
 
 def integrate(kernel, arguments) -> np.ndarray:
     """The kernel's crossing_metrics for each case of packed arguments (those of its
-    rk4_batch, the same numbers), on numba.get_num_threads() threads, one case at a time
-    per thread (the kernel runs without the GIL); the metrics array, or SimulationError
-    naming the first failed case. Threads rather than rk4_batch's prange: the parallel
-    loop's first compilation links and re-optimises every kernel it calls (15 to 30 s per
-    model, cold), and this path never compiles it."""
+    rk4_batch, the same numbers; crossing_metrics_bonded for bonded tyres where the model
+    has the fused loop), on numba.get_num_threads() threads, one case at a time per thread
+    (the kernels run without the GIL); the metrics array, or SimulationError naming the
+    first failed case. Threads rather than rk4_batch's prange: the parallel loop's first
+    compilation links and re-optimises every kernel it calls (15 to 30 s per model, cold),
+    and this path never compiles it; nor the general loop, for bonded tyres."""
     (times, time_start, states0, state_start, params, bridges, bridge_start, probes,
      probe_start, roads, road_start, limits, unilateral, sos, fs_hz, weighted, metrics,
      failed) = arguments
 
+    bonded_metrics = getattr(kernel, "crossing_metrics_bonded", None)
+
     def one(i):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - kernel.N_VEHICLE
         rows = (probe_start[i + 1] - probe_start[i]) // max(n_modes, 1)
-        failed[i] = kernel.crossing_metrics(
-            times[time_start[i]:time_start[i + 1]], states0[state_start[i]:state_start[i + 1]],
-            params[i], bridges[bridge_start[i]:bridge_start[i + 1]],
-            probes[probe_start[i]:probe_start[i + 1]].reshape((rows, n_modes)),
-            roads[road_start[i]:road_start[i + 1]], limits[state_start[i]:state_start[i + 1]],
-            unilateral[i], sos[i], fs_hz[i], weighted, metrics[i])
+        case = (times[time_start[i]:time_start[i + 1]],
+                states0[state_start[i]:state_start[i + 1]], params[i],
+                bridges[bridge_start[i]:bridge_start[i + 1]],
+                probes[probe_start[i]:probe_start[i + 1]].reshape((rows, n_modes)),
+                roads[road_start[i]:road_start[i + 1]],
+                limits[state_start[i]:state_start[i + 1]])
+        if bonded_metrics is not None and not unilateral[i]:  # as vbi.kernels.rk4 decides
+            failed[i] = bonded_metrics(*case, sos[i], fs_hz[i], weighted, metrics[i])
+        else:
+            failed[i] = kernel.crossing_metrics(*case, unilateral[i], sos[i], fs_hz[i],
+                                                weighted, metrics[i])
 
     _map(one, range(len(params)), min(numba.get_num_threads(), len(params)))
     metrics, failed = arguments[-2], arguments[-1]
