@@ -445,12 +445,23 @@ def command_line():
         t, _ = timing.processes(commands, rounds=5, env=warm_env, cwd=cwd)
         probe = timing.run_once([PYTHON, "-c", FIRST_RUN_PROBE], env=warm_env, cwd=cwd)
         imports = import_profile([str(CLI), "simulate"], warm_env, cwd)
+        sweep = [str(CLI), "sweep", str(ROOT / "examples" / "small_study.toml"), "--out",
+                 str(Path(cwd) / "small.parquet")]
+        cold_sweep, swept = timing.processes({"sweep": sweep}, rounds=1, env=dict(
+            os.environ, NUMBA_CACHE_DIR=tempfile.mkdtemp(prefix="vbi-bench-numba-", dir=cwd)),
+            cwd=cwd)
     row("4", "vbi simulate, empty numba cache (compiles): whole process, wall "
         f"(CPU {cold.median('simulate', 'cpu'):.2f} s)", f"{cold.median('simulate', 'wall'):.2f} s",
         "< 5 s", verdict(cold.median("simulate", "wall") < 5))
     row("4", "vbi simulate, warm cache: whole process, wall, median of 5 "
         f"(CPU {t.median('simulate', 'cpu'):.2f} s)", f"{t.median('simulate', 'wall'):.2f} s",
         "< 1.5 s", verdict(t.median("simulate", "wall") < 1.5))
+    if swept["sweep"].returncode:
+        row("4", f"vbi sweep (empty cache) failed: {last_line(swept['sweep'].stderr)}", "-")
+    else:
+        row("4", "vbi sweep examples/small_study.toml (24 cases), empty numba cache: whole "
+            f"process, wall (CPU {cold_sweep.median('sweep', 'cpu'):.2f} s)",
+            f"{cold_sweep.median('sweep', 'wall'):.2f} s")
     row("4", f"python -c 'import vbi': whole process, wall (CPU {t.median('import vbi', 'cpu'):.2f}"
         f" s; bare python {t.median('python', 'wall') * 1e3:.0f} ms)",
         f"{t.median('import vbi', 'wall'):.2f} s")
