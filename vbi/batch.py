@@ -35,6 +35,7 @@ import numpy as np
 from . import comfort
 from .crossing import Crossing
 from .errors import InputError, SimulationError
+from .kernels import bonded
 from .result import unit_of
 from .summary import sampling_rate
 
@@ -246,8 +247,6 @@ def integrate(kernel, arguments) -> np.ndarray:
      probe_start, roads, road_start, limits, unilateral, sos, fs_hz, weighted, metrics,
      failed) = arguments
 
-    bonded_metrics = getattr(kernel, "crossing_metrics_bonded", None)
-
     def one(i):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - kernel.N_VEHICLE
         rows = (probe_start[i + 1] - probe_start[i]) // max(n_modes, 1)
@@ -257,8 +256,9 @@ def integrate(kernel, arguments) -> np.ndarray:
                 probes[probe_start[i]:probe_start[i + 1]].reshape((rows, n_modes)),
                 roads[road_start[i]:road_start[i + 1]],
                 limits[state_start[i]:state_start[i + 1]])
-        if bonded_metrics is not None and not unilateral[i]:  # as vbi.kernels.rk4 decides
-            failed[i] = bonded_metrics(*case, sos[i], fs_hz[i], weighted, metrics[i])
+        if bonded(kernel, unilateral[i]):  # as vbi.kernels.rk4 decides
+            failed[i] = kernel.crossing_metrics_bonded(*case, sos[i], fs_hz[i], weighted,
+                                                       metrics[i])
         else:
             failed[i] = kernel.crossing_metrics(*case, unilateral[i], sos[i], fs_hz[i],
                                                 weighted, metrics[i])

@@ -272,10 +272,9 @@ class Crossing:
         n_modes = self.n_modes if n_modes is None else n_modes
         nq = kernel.N_VEHICLE + n_modes
         size = 2 * nq
-        contact = np.ones(kernel.N_CONTACTS)
-
         if self.derivative_from == "rhs":
             flags, derivative = np.empty(kernel.N_CONTACTS), np.empty(size)
+            contact = np.ones(kernel.N_CONTACTS)
             kernel.contact_flags(t, self.params, bridge, flags)
 
             def acceleration(state):  # dX/dt = [state[nq:], this]

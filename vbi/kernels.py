@@ -80,11 +80,19 @@ def rk4(kernel: ModuleType, time, state0, params, bridge, road, limits, unilater
     gamma_k = 1) go straight to kernel.rk4_bonded, the loop rk4 itself runs then, where
     the model has one: the same numbers, and only that loop is compiled (rk4 compiles its
     general loop for flying tyres as well, the larger half of a cold start)."""
-    if not unilateral and contact.min() == 1.0 and hasattr(kernel, "rk4_bonded"):
+    if bonded(kernel, unilateral, contact):
         return call_logged(kernel, "rk4_bonded", time, state0, params, bridge, road, limits,
                            states, accelerations, outputs)
     return call_logged(kernel, "rk4", time, state0, params, bridge, road, limits, unilateral,
                        contact, events, states, accelerations, outputs)
+
+
+def bonded(kernel: ModuleType, unilateral, contact=None) -> bool:
+    """True where the generated rk4 runs its fused loop: tyres that cannot fly (not
+    unilateral), every gamma_k = 1 (contact; a run's contacts start so), and a model that
+    has the loop (rk4_bonded, and crossing_metrics_bonded with it)."""
+    return (not unilateral and (contact is None or contact.min() == 1.0)
+            and hasattr(kernel, "rk4_bonded"))
 
 
 def parameter_array(kernel: ModuleType, values: dict) -> np.ndarray:
