@@ -1,4 +1,4 @@
-# vbi-generated: sha256=2c5e50ab703627a7fcd0426221a8acd4531f9910411f3dd06e54ef7ded18b717
+# vbi-generated: sha256=9b95f4bfac54a9bcc223aa872c08af71432b6405b9d5e51dad6bc0cb771c996c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -63,10 +63,60 @@ from numba.extending import intrinsic, lower_builtin, models, register_model
 # give the same numbers in every process, so every operation is the IEEE one written here.
 FASTMATH = set()
 
+# sin and cos without a libm call: a call inside the RK4 loop makes LLVM spill every live
+# vector register around it (the fused loop's sin and cos at two instants per step were a
+# quarter of its time at 4 modes). fdlibm's argument reduction by pi/2 (FreeBSD msun
+# e_rem_pio2.c, one step: pi/2 in 33 + 53 bits, exact products for |x| < 2^19 pi/2) and
+# its polynomials on [-pi/4, pi/4] (k_sin.c, k_cos.c). Against libm: within 2^-52 (an ulp
+# of 1, the mode shapes' scale) in absolute value for |x| < 1e6, 2^-53 measured; within
+# 1 ulp relative for |x| < pi/4 (no reduction); relative accuracy is lost only within
+# ~1e-10 of a nonzero multiple of pi/2, where the value itself is below 1e-10
+# (tests/test_kernel_lambdify.py).
+_INV_PIO2 = 6.36619772367581382433e-01
+_PIO2_1 = 1.57079632673412561417e+00
+_PIO2_1T = 6.07710050650619224932e-11
+_SIN_1 = -1.66666666666666324348e-01
+_SIN_2 = 8.33333333332248946124e-03
+_SIN_3 = -1.98412698298579493134e-04
+_SIN_4 = 2.75573137070700676789e-06
+_SIN_5 = -2.50507602534068634195e-08
+_SIN_6 = 1.58969099521155010221e-10
+_COS_1 = 4.16666666666666019037e-02
+_COS_2 = -1.38888888888741095749e-03
+_COS_3 = 2.48015872894767294178e-05
+_COS_4 = -2.75573143513906633035e-07
+_COS_5 = 2.08757232129817482790e-09
+_COS_6 = -1.13596475577881948265e-11
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _sincos(x):
+    """(sin x, cos x), x in rad: r = x - fn pi/2 (fn the nearest integer to x / (pi/2)),
+    sin r and cos r by fdlibm's kernels, then the quadrant fn mod 4."""
+    fn = numpy.floor(x * _INV_PIO2 + 0.5)
+    r = (x - fn * _PIO2_1) - fn * _PIO2_1T
+    z = r * r
+    w = z * z
+    sine = r + z * r * (_SIN_1 + z * (_SIN_2 + z * (_SIN_3 + z * _SIN_4)
+                                      + z * w * (_SIN_5 + z * _SIN_6)))
+    tail = z * (_COS_1 + z * (_COS_2 + z * _COS_3)) + w * w * (_COS_4 + z * (_COS_5
+                                                                          + z * _COS_6))
+    half_z = 0.5 * z
+    lead = 1.0 - half_z
+    cosine = lead + (((1.0 - lead) - half_z) + z * tail)
+    quadrant = int(fn) & 3
+    if quadrant == 0:
+        return sine, cosine
+    if quadrant == 1:
+        return cosine, -sine
+    if quadrant == 2:
+        return -sine, -cosine
+    return -cosine, sine
+
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "2c5e50ab703627a7fcd0426221a8acd4531f9910411f3dd06e54ef7ded18b717"
+INPUT_HASH = "9b95f4bfac54a9bcc223aa872c08af71432b6405b9d5e51dad6bc0cb771c996c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -217,8 +267,7 @@ def _sine_shapes(x, bridge, phi, dphi, k):
     L = bridge[0]
     amplitude = bridge[3]
     angle = numpy.pi * x / L
-    s1 = numpy.sin(angle)
-    c1 = numpy.cos(angle)
+    s1, c1 = _sincos(angle)
     s = s1
     c = c1
     for j in range(n):
@@ -909,8 +958,7 @@ def _sine_blocks(xi_a, xi_b, bridge, scale, dscale, rotation, shapes, a, b):
     (instant, contact) one chain of LANES independent lanes."""
     npad = scale.shape[0]
     pi_over_L = numpy.pi / bridge[0]
-    s = numpy.sin(pi_over_L * xi_a)
-    c = numpy.cos(pi_over_L * xi_a)
+    s, c = _sincos(pi_over_L * xi_a)
     s_0 = s
     c_0 = c
     s_1 = s_0 * c_0 + c_0 * s_0
@@ -923,8 +971,7 @@ def _sine_blocks(xi_a, xi_b, bridge, scale, dscale, rotation, shapes, a, b):
     cos_a0 = _lanes(c_0, c_1, c_2, c_3)
     stride_sin_a0 = _splat(s_3)
     stride_cos_a0 = _splat(c_3)
-    s = numpy.sin(pi_over_L * xi_b)
-    c = numpy.cos(pi_over_L * xi_b)
+    s, c = _sincos(pi_over_L * xi_b)
     s_0 = s
     c_0 = c
     s_1 = s_0 * c_0 + c_0 * s_0
@@ -1033,8 +1080,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
     # cos and sin of pi (offset_k - offset_1) / L: contact k's angle from the first's
     rotation = numpy.empty((N_CONTACTS, 2))
-    rotation[0, 0] = numpy.cos(numpy.pi * ((0) - (0)) / L)
-    rotation[0, 1] = numpy.sin(numpy.pi * ((0) - (0)) / L)
+    rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((0) - (0)) / L)
     # the vehicle's state at the step's start and at the stage
     # the start of the first step: shapes, road, flags, contact sums
     t = time[0]

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ef15cc9fa243c69d893775a0115e1d6dd54aba60db2b00dc83e885ee04b5bd19
+# vbi-generated: sha256=583c0d5baf1e015ea01e6cd31ee86eb500170bc4aae1abef6b72a07f6eb37151
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with bridge_road.py.j2)
@@ -40,7 +40,57 @@ import numpy
 # give the same numbers in every process, so every operation is the IEEE one written here.
 FASTMATH = set()
 
-INPUT_HASH = "ef15cc9fa243c69d893775a0115e1d6dd54aba60db2b00dc83e885ee04b5bd19"
+# sin and cos without a libm call: a call inside the RK4 loop makes LLVM spill every live
+# vector register around it (the fused loop's sin and cos at two instants per step were a
+# quarter of its time at 4 modes). fdlibm's argument reduction by pi/2 (FreeBSD msun
+# e_rem_pio2.c, one step: pi/2 in 33 + 53 bits, exact products for |x| < 2^19 pi/2) and
+# its polynomials on [-pi/4, pi/4] (k_sin.c, k_cos.c). Against libm: within 2^-52 (an ulp
+# of 1, the mode shapes' scale) in absolute value for |x| < 1e6, 2^-53 measured; within
+# 1 ulp relative for |x| < pi/4 (no reduction); relative accuracy is lost only within
+# ~1e-10 of a nonzero multiple of pi/2, where the value itself is below 1e-10
+# (tests/test_kernel_lambdify.py).
+_INV_PIO2 = 6.36619772367581382433e-01
+_PIO2_1 = 1.57079632673412561417e+00
+_PIO2_1T = 6.07710050650619224932e-11
+_SIN_1 = -1.66666666666666324348e-01
+_SIN_2 = 8.33333333332248946124e-03
+_SIN_3 = -1.98412698298579493134e-04
+_SIN_4 = 2.75573137070700676789e-06
+_SIN_5 = -2.50507602534068634195e-08
+_SIN_6 = 1.58969099521155010221e-10
+_COS_1 = 4.16666666666666019037e-02
+_COS_2 = -1.38888888888741095749e-03
+_COS_3 = 2.48015872894767294178e-05
+_COS_4 = -2.75573143513906633035e-07
+_COS_5 = 2.08757232129817482790e-09
+_COS_6 = -1.13596475577881948265e-11
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _sincos(x):
+    """(sin x, cos x), x in rad: r = x - fn pi/2 (fn the nearest integer to x / (pi/2)),
+    sin r and cos r by fdlibm's kernels, then the quadrant fn mod 4."""
+    fn = numpy.floor(x * _INV_PIO2 + 0.5)
+    r = (x - fn * _PIO2_1) - fn * _PIO2_1T
+    z = r * r
+    w = z * z
+    sine = r + z * r * (_SIN_1 + z * (_SIN_2 + z * (_SIN_3 + z * _SIN_4)
+                                      + z * w * (_SIN_5 + z * _SIN_6)))
+    tail = z * (_COS_1 + z * (_COS_2 + z * _COS_3)) + w * w * (_COS_4 + z * (_COS_5
+                                                                          + z * _COS_6))
+    half_z = 0.5 * z
+    lead = 1.0 - half_z
+    cosine = lead + (((1.0 - lead) - half_z) + z * tail)
+    quadrant = int(fn) & 3
+    if quadrant == 0:
+        return sine, cosine
+    if quadrant == 1:
+        return cosine, -sine
+    if quadrant == 2:
+        return -sine, -cosine
+    return -cosine, sine
+
+INPUT_HASH = "583c0d5baf1e015ea01e6cd31ee86eb500170bc4aae1abef6b72a07f6eb37151"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )
@@ -9332,8 +9382,7 @@ def rk4(time, state0, layout, params, const, roads, road_start, offsets, bridge,
                 wavenumber = numpy.pi / bridge[0]
                 for c in range(n_contacts):
                     angle = wavenumber * where[base + c]
-                    sine1 = numpy.sin(angle)
-                    cosine1 = numpy.cos(angle)
+                    sine1, cosine1 = _sincos(angle)
                     sine = sine1
                     cosine = cosine1
                     for j in range(phi.shape[1]):

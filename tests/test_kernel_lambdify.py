@@ -247,3 +247,38 @@ def test_shape_at_matches_the_bridge_for_64_modes(bridge_name):
         assert np.all(np.abs(dphi - dwant[0]) <= 1e-12 * slope_scale), x
         if 0 <= x <= L:
             assert np.all(np.abs(phi - b.shape([x])[0]) <= 1e-12 * scale), x
+
+
+@pytest.mark.parametrize("module", ["half_car", "quarter_car", "traffic"])
+def test_sincos_agrees_with_libm(module):
+    """The kernels' _sincos (fdlibm's reduction and polynomials, derivation/templates/
+    trig.py.j2) against numpy's sin and cos (libm): within 2^-52 absolute for |x| < 1e6
+    (random, and within 1e-9 of multiples of pi/2), within 1 ulp relative for |x| < pi/4
+    where nothing is reduced, and exactly sin 0 = 0, cos 0 = 1."""
+    import numba
+
+    sincos = importlib.import_module(f"vbi.generated.{module}")._sincos
+
+    @numba.njit
+    def evaluate(x, s, c):
+        for i in range(x.size):
+            s[i], c[i] = sincos(x[i])
+
+    rng = np.random.default_rng(5)
+    quarter = np.arange(-4000, 4001) * (np.pi / 2)
+    groups = {"|x| < 10": rng.uniform(-10, 10, 200_000),
+              "|x| < 1e6": rng.uniform(-1e6, 1e6, 200_000),
+              "near k pi/2": quarter + rng.uniform(-1e-9, 1e-9, quarter.size),
+              "|x| < pi/4": rng.uniform(-np.pi / 4, np.pi / 4, 200_000)}
+    for name, x in groups.items():
+        s, c = np.empty_like(x), np.empty_like(x)
+        evaluate(x, s, c)
+        if name == "|x| < pi/4":
+            assert np.all(np.abs(s - np.sin(x)) <= np.spacing(np.abs(np.sin(x)))), name
+            assert np.all(np.abs(c - np.cos(x)) <= np.spacing(np.abs(np.cos(x)))), name
+        else:
+            assert np.abs(s - np.sin(x)).max() <= 2.0**-52, name
+            assert np.abs(c - np.cos(x)).max() <= 2.0**-52, name
+    s, c = np.empty(1), np.empty(1)
+    evaluate(np.zeros(1), s, c)
+    assert (s[0], c[0]) == (0.0, 1.0)
