@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e821e6d82e6d5013b2a3b37705bb1b14c2e45710dadbc5f5cc4ae88e48a6f05b
+# vbi-generated: sha256=5d906c00d9460a700e1d8cb93308bc6d4f76cc88764cd5bbf37b11e3c285ed59
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -93,7 +93,9 @@ FASTMATH = set()
 # of 1, the mode shapes' scale) in absolute value for |x| < 1e6, 2^-53 measured; within
 # 1 ulp relative for |x| < pi/4 (no reduction); relative accuracy is lost only within
 # ~1e-10 of a nonzero multiple of pi/2, where the value itself is below 1e-10
-# (tests/test_kernel_lambdify.py).
+# (tests/test_kernel_lambdify.py). A plain njit function: LLVM inlines it where it is
+# called (numba's inline="always" would type it again at every call site: +3.6 s, a
+# quarter more, to compile the half car's rk4_bonded, for the same machine code).
 _INV_PIO2 = 6.36619772367581382433e-01
 _PIO2_1 = 1.57079632673412561417e+00
 _PIO2_1T = 6.07710050650619224932e-11
@@ -111,7 +113,7 @@ _COS_5 = 2.08757232129817482790e-09
 _COS_6 = -1.13596475577881948265e-11
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _sincos(x):
     """(sin x, cos x), x in rad: r = x - fn pi/2 (fn the nearest integer to x / (pi/2)),
     sin r and cos r by fdlibm's kernels, then the quadrant fn mod 4."""
@@ -138,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "e821e6d82e6d5013b2a3b37705bb1b14c2e45710dadbc5f5cc4ae88e48a6f05b"
+INPUT_HASH = "5d906c00d9460a700e1d8cb93308bc6d4f76cc88764cd5bbf37b11e3c285ed59"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=583c0d5baf1e015ea01e6cd31ee86eb500170bc4aae1abef6b72a07f6eb37151
+# vbi-generated: sha256=60dc4755e0ad2d2b2a67fa5330a9b21beff888aa23ee0bc21d21299bec4f288f
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with bridge_road.py.j2)
@@ -48,7 +48,9 @@ FASTMATH = set()
 # of 1, the mode shapes' scale) in absolute value for |x| < 1e6, 2^-53 measured; within
 # 1 ulp relative for |x| < pi/4 (no reduction); relative accuracy is lost only within
 # ~1e-10 of a nonzero multiple of pi/2, where the value itself is below 1e-10
-# (tests/test_kernel_lambdify.py).
+# (tests/test_kernel_lambdify.py). A plain njit function: LLVM inlines it where it is
+# called (numba's inline="always" would type it again at every call site: +3.6 s, a
+# quarter more, to compile the half car's rk4_bonded, for the same machine code).
 _INV_PIO2 = 6.36619772367581382433e-01
 _PIO2_1 = 1.57079632673412561417e+00
 _PIO2_1T = 6.07710050650619224932e-11
@@ -66,7 +68,7 @@ _COS_5 = 2.08757232129817482790e-09
 _COS_6 = -1.13596475577881948265e-11
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _sincos(x):
     """(sin x, cos x), x in rad: r = x - fn pi/2 (fn the nearest integer to x / (pi/2)),
     sin r and cos r by fdlibm's kernels, then the quadrant fn mod 4."""
@@ -90,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "583c0d5baf1e015ea01e6cd31ee86eb500170bc4aae1abef6b72a07f6eb37151"
+INPUT_HASH = "60dc4755e0ad2d2b2a67fa5330a9b21beff888aa23ee0bc21d21299bec4f288f"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=3edd497da4e7f743d03d31e423664343a6ef66aa62752a6f4c38f6087ef3066b
+# vbi-generated: sha256=c594ba5c99f5c3a174cf3234a609fc8103c7affac6e9b95fd0048f708ba5e0a2
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -86,7 +86,9 @@ FASTMATH = set()
 # of 1, the mode shapes' scale) in absolute value for |x| < 1e6, 2^-53 measured; within
 # 1 ulp relative for |x| < pi/4 (no reduction); relative accuracy is lost only within
 # ~1e-10 of a nonzero multiple of pi/2, where the value itself is below 1e-10
-# (tests/test_kernel_lambdify.py).
+# (tests/test_kernel_lambdify.py). A plain njit function: LLVM inlines it where it is
+# called (numba's inline="always" would type it again at every call site: +3.6 s, a
+# quarter more, to compile the half car's rk4_bonded, for the same machine code).
 _INV_PIO2 = 6.36619772367581382433e-01
 _PIO2_1 = 1.57079632673412561417e+00
 _PIO2_1T = 6.07710050650619224932e-11
@@ -104,7 +106,7 @@ _COS_5 = 2.08757232129817482790e-09
 _COS_6 = -1.13596475577881948265e-11
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _sincos(x):
     """(sin x, cos x), x in rad: r = x - fn pi/2 (fn the nearest integer to x / (pi/2)),
     sin r and cos r by fdlibm's kernels, then the quadrant fn mod 4."""
@@ -131,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "3edd497da4e7f743d03d31e423664343a6ef66aa62752a6f4c38f6087ef3066b"
+INPUT_HASH = "c594ba5c99f5c3a174cf3234a609fc8103c7affac6e9b95fd0048f708ba5e0a2"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
