@@ -264,7 +264,6 @@ def integrate(kernel, arguments) -> np.ndarray:
                                                 weighted, metrics[i])
 
     _map(one, range(len(params)), min(numba.get_num_threads(), len(params)))
-    metrics, failed = arguments[-2], arguments[-1]
     bad = np.flatnonzero(failed != -1)
     if bad.size:
         i = int(bad[0])
