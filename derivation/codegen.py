@@ -59,6 +59,49 @@ class Block:
     local_targets: list | None = None
 
 
+def hoist_parameters(exprs: list, parameters, prefix: str) -> tuple[list, list]:
+    """(exprs with every largest subexpression of the parameters alone replaced by a
+    symbol, [(symbol, its value)] in an order that computes each after what it uses).
+
+    A coefficient such as k1*k2*(m_a + m_t) / (J k_t) or the parameter factors of a
+    product (c1*term_56*term_68 * y') are then computed once per run instead of at every
+    RK4 stage: CSE alone lifts only the repeated ones. The values are CSE'd among
+    themselves (the same denominator in many coefficients); numbers alone stay in place."""
+    fixed = frozenset(parameters)
+    if not fixed:
+        return list(exprs), []
+    found: dict = {}  # value -> symbol, in the order first met (deterministic)
+    names = sp.numbered_symbols(f"{prefix}const_")
+
+    def constant(value):
+        if value not in found:
+            found[value] = next(names)
+        return found[value]
+
+    def alone(e):
+        return e.free_symbols <= fixed
+
+    def walk(e):
+        if e.is_Atom:
+            return e
+        if alone(e):
+            return constant(e) if e.free_symbols else e
+        if e.is_Add or e.is_Mul:
+            own = [a for a in e.args if alone(a)]
+            rest = [walk(a) for a in e.args if not alone(a)]
+            if len(own) > 1 or (own and not own[0].is_Atom):
+                together = e.func(*own)
+                own = [constant(together) if together.free_symbols else together]
+            return e.func(*own, *rest)
+        return e.func(*[walk(a) for a in e.args])
+
+    exprs = [walk(sp.sympify(e)) for e in exprs]
+    values = list(found)
+    replacements, reduced = sp.cse(values, symbols=sp.numbered_symbols(f"{prefix}shared_"),
+                                   order="canonical")
+    return exprs, replacements + [(found[v], r) for v, r in zip(values, reduced, strict=True)]
+
+
 def split_cse(exprs: list, loop_symbols: set, n_invariant: int, printer,
               parameters=(), prefix: str = "term_") -> tuple[Block, Block]:
     """Joint CSE over all expressions; terms that depend on loop symbols go in the loop,
@@ -66,11 +109,12 @@ def split_cse(exprs: list, loop_symbols: set, n_invariant: int, printer,
 
     The first `n_invariant` expressions must not depend on the loop symbols.
     """
+    exprs, constants = hoist_parameters(exprs, parameters, prefix)
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(prefix),
                                    order="canonical")
     dependent = set(loop_symbols)
-    constant = set(parameters)
-    outer, inner, constants = [], [], []
+    constant = set(parameters) | {sym for sym, _ in constants}
+    outer, inner = [], []
     for sym, value in replacements:
         if value.free_symbols & dependent:
             dependent.add(sym)

@@ -46,6 +46,7 @@ RESERVED_PATTERNS = re.compile(
     r"(term|out_term|lift_term|Lambda|gamma|airborne|r|dr|ddr|phi|dphi|ddphi|deflection|"
     r"velocity|slope|curvature|acceleration|contact_load|contact_moment|q|"
     r"vehicle_acceleration|slope_velocity)_\d+.*"
+    r"|(term|out_term|lift_term)_(const|shared)_\d+"  # the hoisted parameter-only terms
     r"|(omega2|damping|q)_i|.*_rest|.*_(dot|ddot)"
     r"|_.*"  # the templates' private helpers (_solve_small, ...)
     r"|[A-Z][A-Z0-9]*(_[A-Z0-9]+)+"  # the generated modules' constants (N_VEHICLE, ...)

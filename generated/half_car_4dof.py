@@ -1,4 +1,4 @@
-# vbi-generated: sha256=493a45c23c66c28574ef27b1ef0990213aca186838dd63968700e9e08c8794d0
+# vbi-generated: sha256=64b6d7f6d36fea83d6ecd60d6110db307c1b53d9bd05263fcc347e68d78100e7
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "493a45c23c66c28574ef27b1ef0990213aca186838dd63968700e9e08c8794d0"
+INPUT_HASH = "64b6d7f6d36fea83d6ecd60d6110db307c1b53d9bd05263fcc347e68d78100e7"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2
@@ -319,20 +319,58 @@ def _constants(params):
     c_t2 = params[16]
     g = params[17]
 
-    term_0 = b1*k1
-    term_1 = b2*k2 - term_0
-    term_2 = b1*c1
-    term_3 = b2*c2 - term_2
-    term_4 = b2*c2
-    term_5 = b2*k2
-    term_6 = b1**2
-    term_7 = b2**2
-    term_18 = g/(b1 + b2)
-    lift_term_6 = g/(b1 + b2)
-    lift_term_7 = lift_term_6*(b1*m_t1 + b2*m_a + b2*m_t1)
-    lift_term_14 = lift_term_6*(b1*m_a + b1*m_t2 + b2*m_t2)
-    out_term_1 = g/(b1 + b2)
-    return (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_0, term_1, term_2, term_3, term_4, term_5, term_6, term_7, term_18, lift_term_6, lift_term_7, lift_term_14, out_term_1, )
+    term_shared_0 = b1*k1
+    term_shared_1 = -b2*k2
+    term_shared_2 = b1*c1
+    term_shared_3 = -b2*c2
+    term_shared_4 = b1**2
+    term_shared_5 = b2**2
+    term_shared_6 = g/(b1 + b2)
+    term_const_0 = -term_shared_0 - term_shared_1
+    term_const_1 = -term_shared_2 - term_shared_3
+    term_const_2 = -k1 - k2
+    term_const_3 = -c1 - c2
+    term_const_4 = 1.0/(m_a)
+    term_const_5 = -k1*term_shared_4 - k2*term_shared_5
+    term_const_6 = -c1*term_shared_4 - c2*term_shared_5
+    term_const_7 = term_shared_0
+    term_const_8 = term_shared_2
+    term_const_9 = term_shared_1
+    term_const_10 = term_shared_3
+    term_const_11 = 1.0/(J)
+    term_const_12 = -k1 - k_t1
+    term_const_13 = -c1 - c_t1
+    term_const_14 = 1.0/(m_t1)
+    term_const_15 = -k2 - k_t2
+    term_const_16 = -c2 - c_t2
+    term_const_17 = 1.0/(m_t2)
+    term_const_18 = -k_t1
+    term_const_19 = -c_t1
+    term_const_20 = -term_shared_6*(b1*m_t1 + b2*m_a + b2*m_t1)
+    term_const_21 = -k_t2
+    term_const_22 = -c_t2
+    term_const_23 = -term_shared_6*(b1*m_a + b1*m_t2 + b2*m_t2)
+    lift_term_shared_0 = g/(b1 + b2)
+    lift_term_shared_1 = lift_term_shared_0*(b1*m_t1 + b2*m_a + b2*m_t1)
+    lift_term_shared_2 = lift_term_shared_0*(b1*m_a + b1*m_t2 + b2*m_t2)
+    lift_term_const_0 = -k_t1
+    lift_term_const_1 = -c_t1
+    lift_term_const_2 = -lift_term_shared_1
+    lift_term_const_3 = 1.0/(m_t1)
+    lift_term_const_4 = -k_t2
+    lift_term_const_5 = -c_t2
+    lift_term_const_6 = -lift_term_shared_2
+    lift_term_const_7 = 1.0/(m_t2)
+    lift_term_const_8 = lift_term_shared_1
+    lift_term_const_9 = lift_term_shared_2
+    out_term_shared_0 = g/(b1 + b2)
+    out_term_const_0 = -k_t1
+    out_term_const_1 = -c_t1
+    out_term_const_2 = out_term_shared_0*(b1*m_t1 + b2*m_a + b2*m_t1)
+    out_term_const_3 = -k_t2
+    out_term_const_4 = -c_t2
+    out_term_const_5 = out_term_shared_0*(b1*m_a + b1*m_t2 + b2*m_t2)
+    return (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -586,7 +624,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_0, term_1, term_2, term_3, term_4, term_5, term_6, term_7, term_18, lift_term_6, lift_term_7, lift_term_14, out_term_1, ) = const
+    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -623,47 +661,45 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (156 operations)
-    term_8 = k_t1*r_1
-    term_9 = Lambda_1*c_t1
-    term_10 = dr_1*u_dot
-    term_11 = slope_1*u_dot
-    term_12 = k_t2*r_2
-    term_13 = Lambda_2*c_t2
-    term_14 = dr_2*u_dot
-    term_15 = slope_2*u_dot
-    term_16 = Lambda_1**2
-    term_17 = c_t1*term_16
-    term_19 = Lambda_2**2
-    term_20 = c_t2*term_19
-    dxdt[nq + 0] = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_1*theta + term_3*theta_dot + y_a*(-k1 - k2) + y_a_dot*(-c1 - c2))/m_a
-    dxdt[nq + 1] = (term_0*y_t1 + term_1*y_a + term_2*y_t1_dot + term_3*y_a_dot - term_4*y_t2_dot - term_5*y_t2 + theta*(-k1*term_6 - k2*term_7) + theta_dot*(-c1*term_6 - c2*term_7))/J
-    dxdt[nq + 2] = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_10 + k1*y_a + term_0*theta + term_11*term_9 + term_2*theta_dot + term_8 + term_9*velocity_1 + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-    dxdt[nq + 3] = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_14 + k2*y_a + term_12 + term_13*term_15 + term_13*velocity_2 - term_4*theta_dot - term_5*theta + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-    contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_18*(b1*m_t1 + b2*m_a + b2*m_t1) - Lambda_1*term_8 - deflection_1*k_t1*term_16 - term_10*term_9 - term_11*term_17 - term_17*velocity_1
-    contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_12 - Lambda_2*term_18*(b1*m_a + b1*m_t2 + b2*m_t2) - deflection_2*k_t2*term_19 - term_13*term_14 - term_15*term_20 - term_20*velocity_2
+    # vehicle accelerations and mode-independent terms (124 operations)
+    term_0 = Lambda_1*c_t1
+    term_1 = Lambda_1*k_t1
+    term_2 = dr_1*u_dot
+    term_3 = slope_1*u_dot
+    term_4 = Lambda_2*c_t2
+    term_5 = Lambda_2*k_t2
+    term_6 = dr_2*u_dot
+    term_7 = slope_2*u_dot
+    term_8 = Lambda_1**2
+    term_9 = term_8*term_const_19
+    term_10 = Lambda_2**2
+    term_11 = term_10*term_const_22
+    dxdt[nq + 0] = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+    dxdt[nq + 1] = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+    dxdt[nq + 2] = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+    dxdt[nq + 3] = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+    contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+    contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
         airborne_2 = 1.0 - gamma_2
-        lift_term_0 = k_t1*r_1
-        lift_term_1 = c_t1*velocity_1
-        lift_term_2 = deflection_1*k_t1
-        lift_term_3 = c_t1*u_dot
-        lift_term_4 = dr_1*lift_term_3
-        lift_term_5 = lift_term_3*slope_1
-        lift_term_8 = k_t2*r_2
-        lift_term_9 = c_t2*velocity_2
-        lift_term_10 = deflection_2*k_t2
-        lift_term_11 = c_t2*u_dot
-        lift_term_12 = dr_2*lift_term_11
-        lift_term_13 = lift_term_11*slope_2
-        lift_term_15 = Lambda_1**2
-        lift_term_16 = Lambda_2**2
-        dxdt[nq + 2] += airborne_1*(-Lambda_1*lift_term_1 - Lambda_1*lift_term_2 - Lambda_1*lift_term_5 + c_t1*y_t1_dot + k_t1*y_t1 - lift_term_0 - lift_term_4 - lift_term_7)/m_t1
-        dxdt[nq + 3] += airborne_2*(-Lambda_2*lift_term_10 - Lambda_2*lift_term_13 - Lambda_2*lift_term_9 + c_t2*y_t2_dot + k_t2*y_t2 - lift_term_12 - lift_term_14 - lift_term_8)/m_t2
-        contact_load_1 += airborne_1*(-Lambda_1*c_t1*y_t1_dot - Lambda_1*k_t1*y_t1 + Lambda_1*lift_term_0 + Lambda_1*lift_term_4 + Lambda_1*lift_term_7 + lift_term_1*lift_term_15 + lift_term_15*lift_term_2 + lift_term_15*lift_term_5)
-        contact_load_2 += airborne_2*(-Lambda_2*c_t2*y_t2_dot - Lambda_2*k_t2*y_t2 + Lambda_2*lift_term_12 + Lambda_2*lift_term_14 + Lambda_2*lift_term_8 + lift_term_10*lift_term_16 + lift_term_13*lift_term_16 + lift_term_16*lift_term_9)
+        lift_term_0 = Lambda_1*lift_term_const_0
+        lift_term_1 = Lambda_1*lift_term_const_1
+        lift_term_2 = dr_1*u_dot
+        lift_term_3 = slope_1*u_dot
+        lift_term_4 = Lambda_2*lift_term_const_4
+        lift_term_5 = Lambda_2*lift_term_const_5
+        lift_term_6 = dr_2*u_dot
+        lift_term_7 = slope_2*u_dot
+        lift_term_8 = Lambda_1**2
+        lift_term_9 = c_t1*lift_term_8
+        lift_term_10 = Lambda_2**2
+        lift_term_11 = c_t2*lift_term_10
+        dxdt[nq + 2] += airborne_1*lift_term_const_3*(c_t1*y_t1_dot + deflection_1*lift_term_0 + k_t1*y_t1 + lift_term_1*lift_term_3 + lift_term_1*velocity_1 + lift_term_2*lift_term_const_1 + lift_term_const_0*r_1 + lift_term_const_2)
+        dxdt[nq + 3] += airborne_2*lift_term_const_7*(c_t2*y_t2_dot + deflection_2*lift_term_4 + k_t2*y_t2 + lift_term_5*lift_term_7 + lift_term_5*velocity_2 + lift_term_6*lift_term_const_5 + lift_term_const_4*r_2 + lift_term_const_6)
+        contact_load_1 += airborne_1*(Lambda_1*c_t1*lift_term_2 + Lambda_1*k_t1*r_1 + Lambda_1*lift_term_const_8 + deflection_1*k_t1*lift_term_8 + lift_term_0*y_t1 + lift_term_1*y_t1_dot + lift_term_3*lift_term_9 + lift_term_9*velocity_1)
+        contact_load_2 += airborne_2*(Lambda_2*c_t2*lift_term_6 + Lambda_2*k_t2*r_2 + Lambda_2*lift_term_const_9 + deflection_2*k_t2*lift_term_10 + lift_term_11*lift_term_7 + lift_term_11*velocity_2 + lift_term_4*y_t2 + lift_term_5*y_t2_dot)
     # modal accelerations, one mode at a time (7 operations per mode)
     for j in range(n_modes):
         q_i = x[N_VEHICLE + j]
@@ -677,11 +713,11 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
         dxdt[nq + N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
     if row < 0:
         return
-    # outputs (48 operations)
+    # outputs (36 operations)
     out_term_0 = Lambda_1*c_t1
-    out_term_2 = Lambda_2*c_t2
-    out[row, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_1*(b1*m_t1 + b2*m_a + b2*m_t1))
-    out[row, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_1*(b1*m_a + b1*m_t2 + b2*m_t2) + out_term_2*slope_2*u_dot + out_term_2*velocity_2)
+    out_term_1 = Lambda_2*c_t2
+    out[row, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_const_0*y_t1 + out_term_const_1*y_t1_dot + out_term_const_2)
+    out[row, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + out_term_1*slope_2*u_dot + out_term_1*velocity_2 + out_term_const_3*y_t2 + out_term_const_4*y_t2_dot + out_term_const_5)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -1280,7 +1316,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_0, term_1, term_2, term_3, term_4, term_5, term_6, term_7, term_18, lift_term_6, lift_term_7, lift_term_14, out_term_1, ) = _constants(params)
+    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1313,6 +1349,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
     # cos and sin of pi (offset_k - offset_1) / L: contact k's angle from the first's
     rotation = numpy.empty((N_CONTACTS, 2))
+    # the contacts' positions at an instant (m), for the tabulated shapes: one inlined
+    # _table_blocks in a loop over the contacts (not one per contact and instant: each
+    # copy is typed and lowered again, 16 s of the tractor's compilation)
+    positions = numpy.empty(2 * N_CONTACTS)
     rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((b1) - (b1)) / L)
     rotation[1, 1], rotation[1, 0] = _sincos(numpy.pi * ((-b2) - (b1)) / L)
     # the vehicle's state at the step's start and at the stage
@@ -1338,8 +1378,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     if sine:
         _sine_blocks(u + b1, u + b1, bridge, scale, dscale, rotation, shapes, first, first)
     else:
-        _table_blocks(u + b1, bridge, n_modes, shapes, first, 0)
-        _table_blocks(u + -b2, bridge, n_modes, shapes, first, 1)
+        positions[0] = u + b1
+        positions[1] = u + -b2
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
     road_end_1, road_slope_end_1 = road_at(road, u + b1)
     xi = u + b1
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
@@ -1412,10 +1454,13 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
             if sine:
                 _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
             else:
-                _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
-                _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
-                _table_blocks(u_mid + -b2, bridge, n_modes, shapes, middle, 1)
-                _table_blocks(u_end + -b2, bridge, n_modes, shapes, final, 1)
+                positions[0] = u_mid + b1
+                positions[2] = u_end + b1
+                positions[1] = u_mid + -b2
+                positions[3] = u_end + -b2
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
         # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
         # row these alone, under the last step's flags)
         u_dot = u_dot_start
@@ -1423,33 +1468,33 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_start_1
         r_2 = road_start_2
         dr_2 = road_slope_start_2
-        term_8 = k_t1*r_1
-        term_9 = Lambda_1*c_t1
-        term_10 = dr_1*u_dot
-        term_11 = slope_1*u_dot
-        term_12 = k_t2*r_2
-        term_13 = Lambda_2*c_t2
-        term_14 = dr_2*u_dot
-        term_15 = slope_2*u_dot
-        term_16 = Lambda_1**2
-        term_17 = c_t1*term_16
-        term_19 = Lambda_2**2
-        term_20 = c_t2*term_19
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_1*theta + term_3*theta_dot + y_a*(-k1 - k2) + y_a_dot*(-c1 - c2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_a + term_2*y_t1_dot + term_3*y_a_dot - term_4*y_t2_dot - term_5*y_t2 + theta*(-k1*term_6 - k2*term_7) + theta_dot*(-c1*term_6 - c2*term_7))/J
-        vehicle_acceleration_2 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_10 + k1*y_a + term_0*theta + term_11*term_9 + term_2*theta_dot + term_8 + term_9*velocity_1 + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_3 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_14 + k2*y_a + term_12 + term_13*term_15 + term_13*velocity_2 - term_4*theta_dot - term_5*theta + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_18*(b1*m_t1 + b2*m_a + b2*m_t1) - Lambda_1*term_8 - deflection_1*k_t1*term_16 - term_10*term_9 - term_11*term_17 - term_17*velocity_1
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_12 - Lambda_2*term_18*(b1*m_a + b1*m_t2 + b2*m_t2) - deflection_2*k_t2*term_19 - term_13*term_14 - term_15*term_20 - term_20*velocity_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
         accelerations[s, 0] = vehicle_acceleration_0
         accelerations[s, 1] = vehicle_acceleration_1
         accelerations[s, 2] = vehicle_acceleration_2
         accelerations[s, 3] = vehicle_acceleration_3
         # outputs at time[s]
         out_term_0 = Lambda_1*c_t1
-        out_term_2 = Lambda_2*c_t2
-        outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_1*(b1*m_t1 + b2*m_a + b2*m_t1))
-        outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_1*(b1*m_a + b1*m_t2 + b2*m_t2) + out_term_2*slope_2*u_dot + out_term_2*velocity_2)
+        out_term_1 = Lambda_2*c_t2
+        outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_const_0*y_t1 + out_term_const_1*y_t1_dot + out_term_const_2)
+        outputs[s, 1] = gamma_2 * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + out_term_1*slope_2*u_dot + out_term_1*velocity_2 + out_term_const_3*y_t2 + out_term_const_4*y_t2_dot + out_term_const_5)
 
         if s == n_steps:
             for j in range(n_modes):
@@ -1524,24 +1569,24 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_mid_1
         r_2 = road_mid_2
         dr_2 = road_slope_mid_2
-        term_8 = k_t1*r_1
-        term_9 = Lambda_1*c_t1
-        term_10 = dr_1*u_dot
-        term_11 = slope_1*u_dot
-        term_12 = k_t2*r_2
-        term_13 = Lambda_2*c_t2
-        term_14 = dr_2*u_dot
-        term_15 = slope_2*u_dot
-        term_16 = Lambda_1**2
-        term_17 = c_t1*term_16
-        term_19 = Lambda_2**2
-        term_20 = c_t2*term_19
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_1*theta + term_3*theta_dot + y_a*(-k1 - k2) + y_a_dot*(-c1 - c2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_a + term_2*y_t1_dot + term_3*y_a_dot - term_4*y_t2_dot - term_5*y_t2 + theta*(-k1*term_6 - k2*term_7) + theta_dot*(-c1*term_6 - c2*term_7))/J
-        vehicle_acceleration_2 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_10 + k1*y_a + term_0*theta + term_11*term_9 + term_2*theta_dot + term_8 + term_9*velocity_1 + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_3 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_14 + k2*y_a + term_12 + term_13*term_15 + term_13*velocity_2 - term_4*theta_dot - term_5*theta + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_18*(b1*m_t1 + b2*m_a + b2*m_t1) - Lambda_1*term_8 - deflection_1*k_t1*term_16 - term_10*term_9 - term_11*term_17 - term_17*velocity_1
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_12 - Lambda_2*term_18*(b1*m_a + b1*m_t2 + b2*m_t2) - deflection_2*k_t2*term_19 - term_13*term_14 - term_15*term_20 - term_20*velocity_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1601,24 +1646,24 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_mid_1
         r_2 = road_mid_2
         dr_2 = road_slope_mid_2
-        term_8 = k_t1*r_1
-        term_9 = Lambda_1*c_t1
-        term_10 = dr_1*u_dot
-        term_11 = slope_1*u_dot
-        term_12 = k_t2*r_2
-        term_13 = Lambda_2*c_t2
-        term_14 = dr_2*u_dot
-        term_15 = slope_2*u_dot
-        term_16 = Lambda_1**2
-        term_17 = c_t1*term_16
-        term_19 = Lambda_2**2
-        term_20 = c_t2*term_19
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_1*theta + term_3*theta_dot + y_a*(-k1 - k2) + y_a_dot*(-c1 - c2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_a + term_2*y_t1_dot + term_3*y_a_dot - term_4*y_t2_dot - term_5*y_t2 + theta*(-k1*term_6 - k2*term_7) + theta_dot*(-c1*term_6 - c2*term_7))/J
-        vehicle_acceleration_2 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_10 + k1*y_a + term_0*theta + term_11*term_9 + term_2*theta_dot + term_8 + term_9*velocity_1 + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_3 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_14 + k2*y_a + term_12 + term_13*term_15 + term_13*velocity_2 - term_4*theta_dot - term_5*theta + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_18*(b1*m_t1 + b2*m_a + b2*m_t1) - Lambda_1*term_8 - deflection_1*k_t1*term_16 - term_10*term_9 - term_11*term_17 - term_17*velocity_1
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_12 - Lambda_2*term_18*(b1*m_a + b1*m_t2 + b2*m_t2) - deflection_2*k_t2*term_19 - term_13*term_14 - term_15*term_20 - term_20*velocity_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1678,24 +1723,24 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_end_1
         r_2 = road_end_2
         dr_2 = road_slope_end_2
-        term_8 = k_t1*r_1
-        term_9 = Lambda_1*c_t1
-        term_10 = dr_1*u_dot
-        term_11 = slope_1*u_dot
-        term_12 = k_t2*r_2
-        term_13 = Lambda_2*c_t2
-        term_14 = dr_2*u_dot
-        term_15 = slope_2*u_dot
-        term_16 = Lambda_1**2
-        term_17 = c_t1*term_16
-        term_19 = Lambda_2**2
-        term_20 = c_t2*term_19
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_1*theta + term_3*theta_dot + y_a*(-k1 - k2) + y_a_dot*(-c1 - c2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_a + term_2*y_t1_dot + term_3*y_a_dot - term_4*y_t2_dot - term_5*y_t2 + theta*(-k1*term_6 - k2*term_7) + theta_dot*(-c1*term_6 - c2*term_7))/J
-        vehicle_acceleration_2 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_10 + k1*y_a + term_0*theta + term_11*term_9 + term_2*theta_dot + term_8 + term_9*velocity_1 + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_3 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_14 + k2*y_a + term_12 + term_13*term_15 + term_13*velocity_2 - term_4*theta_dot - term_5*theta + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_18*(b1*m_t1 + b2*m_a + b2*m_t1) - Lambda_1*term_8 - deflection_1*k_t1*term_16 - term_10*term_9 - term_11*term_17 - term_17*velocity_1
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_12 - Lambda_2*term_18*(b1*m_a + b1*m_t2 + b2*m_t2) - deflection_2*k_t2*term_19 - term_13*term_14 - term_15*term_20 - term_20*velocity_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=036fad2a126545f9aef6de9c2b310d942910c6fbf81997528e1e6403a817e9a4
+# vbi-generated: sha256=3b8ef56a5d0ce0a3b31af8b158609aca6d9fcda15339525ab80abc719c2403e7
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "036fad2a126545f9aef6de9c2b310d942910c6fbf81997528e1e6403a817e9a4"
+INPUT_HASH = "3b8ef56a5d0ce0a3b31af8b158609aca6d9fcda15339525ab80abc719c2403e7"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -383,32 +383,80 @@ def _constants(params):
     c_s2 = params[24]
     g = params[25]
 
-    term_0 = b1*k1
-    term_1 = d1*k_s1
-    term_2 = b2*k2 + d2*k_s2 - term_0 - term_1
-    term_3 = b1*c1
-    term_4 = c_s1*d1
-    term_5 = b2*c2 + c_s2*d2 - term_3 - term_4
-    term_9 = b2*c2
-    term_10 = b2*k2
-    term_11 = c_s2*d2
-    term_12 = d2*k_s2
-    term_13 = b1**2
-    term_14 = b2**2
-    term_15 = d1**2
-    term_16 = d2**2
-    term_24 = d1*m_s1
-    term_25 = d2*m_s2
-    term_26 = g/(b1 + b2)
-    lift_term_4 = d1*m_s1
-    lift_term_5 = d2*m_s2
-    lift_term_6 = g/(b1 + b2)
-    lift_term_7 = lift_term_6*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + lift_term_4 - lift_term_5)
-    lift_term_12 = lift_term_6*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - lift_term_4 + lift_term_5)
-    out_term_0 = d1*m_s1
-    out_term_1 = d2*m_s2
-    out_term_2 = g/(b1 + b2)
-    return (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_0, term_1, term_2, term_3, term_4, term_5, term_9, term_10, term_11, term_12, term_13, term_14, term_15, term_16, term_24, term_25, term_26, lift_term_4, lift_term_5, lift_term_6, lift_term_7, lift_term_12, out_term_0, out_term_1, out_term_2, )
+    term_shared_0 = b1*k1
+    term_shared_1 = d1*k_s1
+    term_shared_2 = -b2*k2
+    term_shared_3 = -d2*k_s2
+    term_shared_4 = b1*c1
+    term_shared_5 = c_s1*d1
+    term_shared_6 = -b2*c2
+    term_shared_7 = -c_s2*d2
+    term_shared_8 = b1**2
+    term_shared_9 = b2**2
+    term_shared_10 = d1**2
+    term_shared_11 = d2**2
+    term_shared_12 = d1*m_s1
+    term_shared_13 = d2*m_s2
+    term_shared_14 = g/(b1 + b2)
+    term_const_0 = -term_shared_0 - term_shared_1 - term_shared_2 - term_shared_3
+    term_const_1 = -term_shared_4 - term_shared_5 - term_shared_6 - term_shared_7
+    term_const_2 = -k1 - k2 - k_s1 - k_s2
+    term_const_3 = -c1 - c2 - c_s1 - c_s2
+    term_const_4 = 1.0/(m_a)
+    term_const_5 = -k1*term_shared_8 - k2*term_shared_9 - k_s1*term_shared_10 - k_s2*term_shared_11
+    term_const_6 = -c1*term_shared_8 - c2*term_shared_9 - c_s1*term_shared_10 - c_s2*term_shared_11
+    term_const_7 = term_shared_1
+    term_const_8 = term_shared_5
+    term_const_9 = term_shared_0
+    term_const_10 = term_shared_4
+    term_const_11 = term_shared_3
+    term_const_12 = term_shared_7
+    term_const_13 = term_shared_2
+    term_const_14 = term_shared_6
+    term_const_15 = 1.0/(J)
+    term_const_16 = -k_s1
+    term_const_17 = -c_s1
+    term_const_18 = 1.0/(m_s1)
+    term_const_19 = -k_s2
+    term_const_20 = -c_s2
+    term_const_21 = 1.0/(m_s2)
+    term_const_22 = -k1 - k_t1
+    term_const_23 = -c1 - c_t1
+    term_const_24 = 1.0/(m_t1)
+    term_const_25 = -k2 - k_t2
+    term_const_26 = -c2 - c_t2
+    term_const_27 = 1.0/(m_t2)
+    term_const_28 = -k_t1
+    term_const_29 = -c_t1
+    term_const_30 = -term_shared_14*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_shared_12 - term_shared_13)
+    term_const_31 = -k_t2
+    term_const_32 = -c_t2
+    term_const_33 = -term_shared_14*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_shared_12 + term_shared_13)
+    lift_term_shared_0 = d1*m_s1
+    lift_term_shared_1 = d2*m_s2
+    lift_term_shared_2 = g/(b1 + b2)
+    lift_term_shared_3 = lift_term_shared_2*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + lift_term_shared_0 - lift_term_shared_1)
+    lift_term_shared_4 = lift_term_shared_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - lift_term_shared_0 + lift_term_shared_1)
+    lift_term_const_0 = -k_t1
+    lift_term_const_1 = -c_t1
+    lift_term_const_2 = -lift_term_shared_3
+    lift_term_const_3 = 1.0/(m_t1)
+    lift_term_const_4 = -k_t2
+    lift_term_const_5 = -c_t2
+    lift_term_const_6 = -lift_term_shared_4
+    lift_term_const_7 = 1.0/(m_t2)
+    lift_term_const_8 = lift_term_shared_3
+    lift_term_const_9 = lift_term_shared_4
+    out_term_shared_0 = d1*m_s1
+    out_term_shared_1 = d2*m_s2
+    out_term_shared_2 = g/(b1 + b2)
+    out_term_const_0 = -k_t1
+    out_term_const_1 = -c_t1
+    out_term_const_2 = out_term_shared_2*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_shared_0 - out_term_shared_1)
+    out_term_const_3 = -k_t2
+    out_term_const_4 = -c_t2
+    out_term_const_5 = out_term_shared_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_shared_0 + out_term_shared_1)
+    return (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_shared_7, term_shared_8, term_shared_9, term_shared_10, term_shared_11, term_shared_12, term_shared_13, term_shared_14, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_shared_3, lift_term_shared_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_shared_1, out_term_shared_2, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -670,7 +718,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_0, term_1, term_2, term_3, term_4, term_5, term_9, term_10, term_11, term_12, term_13, term_14, term_15, term_16, term_24, term_25, term_26, lift_term_4, lift_term_5, lift_term_6, lift_term_7, lift_term_12, out_term_0, out_term_1, out_term_2, ) = const
+    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_shared_7, term_shared_8, term_shared_9, term_shared_10, term_shared_11, term_shared_12, term_shared_13, term_shared_14, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_shared_3, lift_term_shared_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_shared_1, out_term_shared_2, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -711,44 +759,39 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (205 operations)
-    term_6 = k_s1*y_s1
-    term_7 = c_s1*y_s1_dot
-    term_8 = c_s2*y_s2_dot + k_s2*y_s2
-    term_17 = k_t1*r_1
-    term_18 = Lambda_1*c_t1
-    term_19 = dr_1*u_dot
-    term_20 = k_t2*r_2
-    term_21 = Lambda_2*c_t2
-    term_22 = dr_2*u_dot
-    term_23 = Lambda_1**2
-    term_27 = Lambda_2**2
-    dxdt[nq + 0] = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_2*theta + term_5*theta_dot + term_6 + term_7 + term_8 + y_a*(-k1 - k2 - k_s1 - k_s2) + y_a_dot*(-c1 - c2 - c_s1 - c_s2))/m_a
-    dxdt[nq + 1] = (term_0*y_t1 + term_1*y_s1 - term_10*y_t2 - term_11*y_s2_dot - term_12*y_s2 + term_2*y_a + term_3*y_t1_dot + term_4*y_s1_dot + term_5*y_a_dot - term_9*y_t2_dot + theta*(-k1*term_13 - k2*term_14 - k_s1*term_15 - k_s2*term_16) + theta_dot*(-c1*term_13 - c2*term_14 - c_s1*term_15 - c_s2*term_16))/J
-    dxdt[nq + 2] = (c_s1*y_a_dot + k_s1*y_a + term_1*theta + term_4*theta_dot - term_6 - term_7)/m_s1
-    dxdt[nq + 3] = (c_s2*y_a_dot + k_s2*y_a - term_11*theta_dot - term_12*theta - term_8)/m_s2
-    dxdt[nq + 4] = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_19 + k1*y_a + term_0*theta + term_17 + term_18*velocity_1 + term_3*theta_dot + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-    dxdt[nq + 5] = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_22 + k2*y_a - term_10*theta + term_20 + term_21*velocity_2 - term_9*theta_dot + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-    contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_17 - Lambda_1*term_26*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_24 - term_25) - c_t1*term_23*velocity_1 - deflection_1*k_t1*term_23 - term_18*term_19
-    contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_20 - Lambda_2*term_26*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_24 + term_25) - c_t2*term_27*velocity_2 - deflection_2*k_t2*term_27 - term_21*term_22
+    # vehicle accelerations and mode-independent terms (154 operations)
+    term_0 = Lambda_1*c_t1
+    term_1 = Lambda_1*k_t1
+    term_2 = dr_1*u_dot
+    term_3 = Lambda_2*c_t2
+    term_4 = Lambda_2*k_t2
+    term_5 = dr_2*u_dot
+    term_6 = Lambda_1**2
+    term_7 = Lambda_2**2
+    dxdt[nq + 0] = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + c_s1*y_s1_dot + c_s2*y_s2_dot + k1*y_t1 + k2*y_t2 + k_s1*y_s1 + k_s2*y_s2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+    dxdt[nq + 1] = term_const_15*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t1_dot + term_const_11*y_s2 + term_const_12*y_s2_dot + term_const_13*y_t2 + term_const_14*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_s1 + term_const_8*y_s1_dot + term_const_9*y_t1)
+    dxdt[nq + 2] = term_const_18*(c_s1*y_a_dot + k_s1*y_a + term_const_16*y_s1 + term_const_17*y_s1_dot + term_const_7*theta + term_const_8*theta_dot)
+    dxdt[nq + 3] = term_const_21*(c_s2*y_a_dot + k_s2*y_a + term_const_11*theta + term_const_12*theta_dot + term_const_19*y_s2 + term_const_20*y_s2_dot)
+    dxdt[nq + 4] = term_const_24*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*velocity_1 + term_const_10*theta_dot + term_const_22*y_t1 + term_const_23*y_t1_dot + term_const_9*theta)
+    dxdt[nq + 5] = term_const_27*(c2*y_a_dot + c_t2*term_5 + deflection_2*term_4 + k2*y_a + k_t2*r_2 + term_3*velocity_2 + term_const_13*theta + term_const_14*theta_dot + term_const_25*y_t2 + term_const_26*y_t2_dot)
+    contact_load_1 = Lambda_1*r_1*term_const_28 + Lambda_1*term_2*term_const_29 + Lambda_1*term_const_30 + deflection_1*term_6*term_const_28 + term_0*y_t1_dot + term_1*y_t1 + term_6*term_const_29*velocity_1
+    contact_load_2 = Lambda_2*r_2*term_const_31 + Lambda_2*term_5*term_const_32 + Lambda_2*term_const_33 + deflection_2*term_7*term_const_31 + term_3*y_t2_dot + term_4*y_t2 + term_7*term_const_32*velocity_2
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
         airborne_2 = 1.0 - gamma_2
-        lift_term_0 = k_t1*r_1
-        lift_term_1 = c_t1*velocity_1
-        lift_term_2 = deflection_1*k_t1
-        lift_term_3 = c_t1*dr_1*u_dot
-        lift_term_8 = k_t2*r_2
-        lift_term_9 = c_t2*velocity_2
-        lift_term_10 = deflection_2*k_t2
-        lift_term_11 = c_t2*dr_2*u_dot
-        lift_term_13 = Lambda_1**2
-        lift_term_14 = Lambda_2**2
-        dxdt[nq + 4] += airborne_1*(-Lambda_1*lift_term_1 - Lambda_1*lift_term_2 + c_t1*y_t1_dot + k_t1*y_t1 - lift_term_0 - lift_term_3 - lift_term_7)/m_t1
-        dxdt[nq + 5] += airborne_2*(-Lambda_2*lift_term_10 - Lambda_2*lift_term_9 + c_t2*y_t2_dot + k_t2*y_t2 - lift_term_11 - lift_term_12 - lift_term_8)/m_t2
-        contact_load_1 += airborne_1*(-Lambda_1*c_t1*y_t1_dot - Lambda_1*k_t1*y_t1 + Lambda_1*lift_term_0 + Lambda_1*lift_term_3 + Lambda_1*lift_term_7 + lift_term_1*lift_term_13 + lift_term_13*lift_term_2)
-        contact_load_2 += airborne_2*(-Lambda_2*c_t2*y_t2_dot - Lambda_2*k_t2*y_t2 + Lambda_2*lift_term_11 + Lambda_2*lift_term_12 + Lambda_2*lift_term_8 + lift_term_10*lift_term_14 + lift_term_14*lift_term_9)
+        lift_term_0 = Lambda_1*lift_term_const_0
+        lift_term_1 = Lambda_1*lift_term_const_1
+        lift_term_2 = dr_1*u_dot
+        lift_term_3 = Lambda_2*lift_term_const_4
+        lift_term_4 = Lambda_2*lift_term_const_5
+        lift_term_5 = dr_2*u_dot
+        lift_term_6 = Lambda_1**2
+        lift_term_7 = Lambda_2**2
+        dxdt[nq + 4] += airborne_1*lift_term_const_3*(c_t1*y_t1_dot + deflection_1*lift_term_0 + k_t1*y_t1 + lift_term_1*velocity_1 + lift_term_2*lift_term_const_1 + lift_term_const_0*r_1 + lift_term_const_2)
+        dxdt[nq + 5] += airborne_2*lift_term_const_7*(c_t2*y_t2_dot + deflection_2*lift_term_3 + k_t2*y_t2 + lift_term_4*velocity_2 + lift_term_5*lift_term_const_5 + lift_term_const_4*r_2 + lift_term_const_6)
+        contact_load_1 += airborne_1*(Lambda_1*c_t1*lift_term_2 + Lambda_1*k_t1*r_1 + Lambda_1*lift_term_const_8 + c_t1*lift_term_6*velocity_1 + deflection_1*k_t1*lift_term_6 + lift_term_0*y_t1 + lift_term_1*y_t1_dot)
+        contact_load_2 += airborne_2*(Lambda_2*c_t2*lift_term_5 + Lambda_2*k_t2*r_2 + Lambda_2*lift_term_const_9 + c_t2*lift_term_7*velocity_2 + deflection_2*k_t2*lift_term_7 + lift_term_3*y_t2 + lift_term_4*y_t2_dot)
     # modal accelerations, one mode at a time (7 operations per mode)
     for j in range(n_modes):
         q_i = x[N_VEHICLE + j]
@@ -762,9 +805,9 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
         dxdt[nq + N_VEHICLE + j] = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
     if row < 0:
         return
-    # outputs (54 operations)
-    out[row, 0] = gamma_1 * (Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_2*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_0 - out_term_1))
-    out[row, 1] = gamma_2 * (Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_0 + out_term_1))
+    # outputs (30 operations)
+    out[row, 0] = gamma_1 * (Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + out_term_const_0*y_t1 + out_term_const_1*y_t1_dot + out_term_const_2)
+    out[row, 1] = gamma_2 * (Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + out_term_const_3*y_t2 + out_term_const_4*y_t2_dot + out_term_const_5)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -1363,7 +1406,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_0, term_1, term_2, term_3, term_4, term_5, term_9, term_10, term_11, term_12, term_13, term_14, term_15, term_16, term_24, term_25, term_26, lift_term_4, lift_term_5, lift_term_6, lift_term_7, lift_term_12, out_term_0, out_term_1, out_term_2, ) = _constants(params)
+    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_shared_7, term_shared_8, term_shared_9, term_shared_10, term_shared_11, term_shared_12, term_shared_13, term_shared_14, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_shared_3, lift_term_shared_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_shared_1, out_term_shared_2, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1396,6 +1439,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
     # cos and sin of pi (offset_k - offset_1) / L: contact k's angle from the first's
     rotation = numpy.empty((N_CONTACTS, 2))
+    # the contacts' positions at an instant (m), for the tabulated shapes: one inlined
+    # _table_blocks in a loop over the contacts (not one per contact and instant: each
+    # copy is typed and lowered again, 16 s of the tractor's compilation)
+    positions = numpy.empty(2 * N_CONTACTS)
     rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((b1) - (b1)) / L)
     rotation[1, 1], rotation[1, 0] = _sincos(numpy.pi * ((-b2) - (b1)) / L)
     # the vehicle's state at the step's start and at the stage
@@ -1429,8 +1476,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     if sine:
         _sine_blocks(u + b1, u + b1, bridge, scale, dscale, rotation, shapes, first, first)
     else:
-        _table_blocks(u + b1, bridge, n_modes, shapes, first, 0)
-        _table_blocks(u + -b2, bridge, n_modes, shapes, first, 1)
+        positions[0] = u + b1
+        positions[1] = u + -b2
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
     road_end_1, road_slope_end_1 = road_at(road, u + b1)
     xi = u + b1
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
@@ -1501,10 +1550,13 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
             if sine:
                 _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
             else:
-                _table_blocks(u_mid + b1, bridge, n_modes, shapes, middle, 0)
-                _table_blocks(u_end + b1, bridge, n_modes, shapes, final, 0)
-                _table_blocks(u_mid + -b2, bridge, n_modes, shapes, middle, 1)
-                _table_blocks(u_end + -b2, bridge, n_modes, shapes, final, 1)
+                positions[0] = u_mid + b1
+                positions[2] = u_end + b1
+                positions[1] = u_mid + -b2
+                positions[3] = u_end + -b2
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
         # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
         # row these alone, under the last step's flags)
         u_dot = u_dot_start
@@ -1512,25 +1564,22 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_start_1
         r_2 = road_start_2
         dr_2 = road_slope_start_2
-        term_6 = k_s1*y_s1
-        term_7 = c_s1*y_s1_dot
-        term_8 = c_s2*y_s2_dot + k_s2*y_s2
-        term_17 = k_t1*r_1
-        term_18 = Lambda_1*c_t1
-        term_19 = dr_1*u_dot
-        term_20 = k_t2*r_2
-        term_21 = Lambda_2*c_t2
-        term_22 = dr_2*u_dot
-        term_23 = Lambda_1**2
-        term_27 = Lambda_2**2
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_2*theta + term_5*theta_dot + term_6 + term_7 + term_8 + y_a*(-k1 - k2 - k_s1 - k_s2) + y_a_dot*(-c1 - c2 - c_s1 - c_s2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_s1 - term_10*y_t2 - term_11*y_s2_dot - term_12*y_s2 + term_2*y_a + term_3*y_t1_dot + term_4*y_s1_dot + term_5*y_a_dot - term_9*y_t2_dot + theta*(-k1*term_13 - k2*term_14 - k_s1*term_15 - k_s2*term_16) + theta_dot*(-c1*term_13 - c2*term_14 - c_s1*term_15 - c_s2*term_16))/J
-        vehicle_acceleration_2 = (c_s1*y_a_dot + k_s1*y_a + term_1*theta + term_4*theta_dot - term_6 - term_7)/m_s1
-        vehicle_acceleration_3 = (c_s2*y_a_dot + k_s2*y_a - term_11*theta_dot - term_12*theta - term_8)/m_s2
-        vehicle_acceleration_4 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_19 + k1*y_a + term_0*theta + term_17 + term_18*velocity_1 + term_3*theta_dot + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_5 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_22 + k2*y_a - term_10*theta + term_20 + term_21*velocity_2 - term_9*theta_dot + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_17 - Lambda_1*term_26*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_24 - term_25) - c_t1*term_23*velocity_1 - deflection_1*k_t1*term_23 - term_18*term_19
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_20 - Lambda_2*term_26*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_24 + term_25) - c_t2*term_27*velocity_2 - deflection_2*k_t2*term_27 - term_21*term_22
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_2*c_t2
+        term_4 = Lambda_2*k_t2
+        term_5 = dr_2*u_dot
+        term_6 = Lambda_1**2
+        term_7 = Lambda_2**2
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + c_s1*y_s1_dot + c_s2*y_s2_dot + k1*y_t1 + k2*y_t2 + k_s1*y_s1 + k_s2*y_s2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_15*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t1_dot + term_const_11*y_s2 + term_const_12*y_s2_dot + term_const_13*y_t2 + term_const_14*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_s1 + term_const_8*y_s1_dot + term_const_9*y_t1)
+        vehicle_acceleration_2 = term_const_18*(c_s1*y_a_dot + k_s1*y_a + term_const_16*y_s1 + term_const_17*y_s1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_21*(c_s2*y_a_dot + k_s2*y_a + term_const_11*theta + term_const_12*theta_dot + term_const_19*y_s2 + term_const_20*y_s2_dot)
+        vehicle_acceleration_4 = term_const_24*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*velocity_1 + term_const_10*theta_dot + term_const_22*y_t1 + term_const_23*y_t1_dot + term_const_9*theta)
+        vehicle_acceleration_5 = term_const_27*(c2*y_a_dot + c_t2*term_5 + deflection_2*term_4 + k2*y_a + k_t2*r_2 + term_3*velocity_2 + term_const_13*theta + term_const_14*theta_dot + term_const_25*y_t2 + term_const_26*y_t2_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_28 + Lambda_1*term_2*term_const_29 + Lambda_1*term_const_30 + deflection_1*term_6*term_const_28 + term_0*y_t1_dot + term_1*y_t1 + term_6*term_const_29*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_31 + Lambda_2*term_5*term_const_32 + Lambda_2*term_const_33 + deflection_2*term_7*term_const_31 + term_3*y_t2_dot + term_4*y_t2 + term_7*term_const_32*velocity_2
         accelerations[s, 0] = vehicle_acceleration_0
         accelerations[s, 1] = vehicle_acceleration_1
         accelerations[s, 2] = vehicle_acceleration_2
@@ -1538,8 +1587,8 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         accelerations[s, 4] = vehicle_acceleration_4
         accelerations[s, 5] = vehicle_acceleration_5
         # outputs at time[s]
-        outputs[s, 0] = gamma_1 * (Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot - c_t1*y_t1_dot + k_t1*r_1 - k_t1*y_t1 + out_term_2*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + out_term_0 - out_term_1))
-        outputs[s, 1] = gamma_2 * (Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot - c_t2*y_t2_dot + k_t2*r_2 - k_t2*y_t2 + out_term_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_0 + out_term_1))
+        outputs[s, 0] = gamma_1 * (Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + out_term_const_0*y_t1 + out_term_const_1*y_t1_dot + out_term_const_2)
+        outputs[s, 1] = gamma_2 * (Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + out_term_const_3*y_t2 + out_term_const_4*y_t2_dot + out_term_const_5)
 
         if s == n_steps:
             for j in range(n_modes):
@@ -1616,25 +1665,22 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_mid_1
         r_2 = road_mid_2
         dr_2 = road_slope_mid_2
-        term_6 = k_s1*y_s1
-        term_7 = c_s1*y_s1_dot
-        term_8 = c_s2*y_s2_dot + k_s2*y_s2
-        term_17 = k_t1*r_1
-        term_18 = Lambda_1*c_t1
-        term_19 = dr_1*u_dot
-        term_20 = k_t2*r_2
-        term_21 = Lambda_2*c_t2
-        term_22 = dr_2*u_dot
-        term_23 = Lambda_1**2
-        term_27 = Lambda_2**2
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_2*theta + term_5*theta_dot + term_6 + term_7 + term_8 + y_a*(-k1 - k2 - k_s1 - k_s2) + y_a_dot*(-c1 - c2 - c_s1 - c_s2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_s1 - term_10*y_t2 - term_11*y_s2_dot - term_12*y_s2 + term_2*y_a + term_3*y_t1_dot + term_4*y_s1_dot + term_5*y_a_dot - term_9*y_t2_dot + theta*(-k1*term_13 - k2*term_14 - k_s1*term_15 - k_s2*term_16) + theta_dot*(-c1*term_13 - c2*term_14 - c_s1*term_15 - c_s2*term_16))/J
-        vehicle_acceleration_2 = (c_s1*y_a_dot + k_s1*y_a + term_1*theta + term_4*theta_dot - term_6 - term_7)/m_s1
-        vehicle_acceleration_3 = (c_s2*y_a_dot + k_s2*y_a - term_11*theta_dot - term_12*theta - term_8)/m_s2
-        vehicle_acceleration_4 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_19 + k1*y_a + term_0*theta + term_17 + term_18*velocity_1 + term_3*theta_dot + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_5 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_22 + k2*y_a - term_10*theta + term_20 + term_21*velocity_2 - term_9*theta_dot + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_17 - Lambda_1*term_26*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_24 - term_25) - c_t1*term_23*velocity_1 - deflection_1*k_t1*term_23 - term_18*term_19
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_20 - Lambda_2*term_26*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_24 + term_25) - c_t2*term_27*velocity_2 - deflection_2*k_t2*term_27 - term_21*term_22
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_2*c_t2
+        term_4 = Lambda_2*k_t2
+        term_5 = dr_2*u_dot
+        term_6 = Lambda_1**2
+        term_7 = Lambda_2**2
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + c_s1*y_s1_dot + c_s2*y_s2_dot + k1*y_t1 + k2*y_t2 + k_s1*y_s1 + k_s2*y_s2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_15*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t1_dot + term_const_11*y_s2 + term_const_12*y_s2_dot + term_const_13*y_t2 + term_const_14*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_s1 + term_const_8*y_s1_dot + term_const_9*y_t1)
+        vehicle_acceleration_2 = term_const_18*(c_s1*y_a_dot + k_s1*y_a + term_const_16*y_s1 + term_const_17*y_s1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_21*(c_s2*y_a_dot + k_s2*y_a + term_const_11*theta + term_const_12*theta_dot + term_const_19*y_s2 + term_const_20*y_s2_dot)
+        vehicle_acceleration_4 = term_const_24*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*velocity_1 + term_const_10*theta_dot + term_const_22*y_t1 + term_const_23*y_t1_dot + term_const_9*theta)
+        vehicle_acceleration_5 = term_const_27*(c2*y_a_dot + c_t2*term_5 + deflection_2*term_4 + k2*y_a + k_t2*r_2 + term_3*velocity_2 + term_const_13*theta + term_const_14*theta_dot + term_const_25*y_t2 + term_const_26*y_t2_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_28 + Lambda_1*term_2*term_const_29 + Lambda_1*term_const_30 + deflection_1*term_6*term_const_28 + term_0*y_t1_dot + term_1*y_t1 + term_6*term_const_29*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_31 + Lambda_2*term_5*term_const_32 + Lambda_2*term_const_33 + deflection_2*term_7*term_const_31 + term_3*y_t2_dot + term_4*y_t2 + term_7*term_const_32*velocity_2
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1696,25 +1742,22 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_mid_1
         r_2 = road_mid_2
         dr_2 = road_slope_mid_2
-        term_6 = k_s1*y_s1
-        term_7 = c_s1*y_s1_dot
-        term_8 = c_s2*y_s2_dot + k_s2*y_s2
-        term_17 = k_t1*r_1
-        term_18 = Lambda_1*c_t1
-        term_19 = dr_1*u_dot
-        term_20 = k_t2*r_2
-        term_21 = Lambda_2*c_t2
-        term_22 = dr_2*u_dot
-        term_23 = Lambda_1**2
-        term_27 = Lambda_2**2
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_2*theta + term_5*theta_dot + term_6 + term_7 + term_8 + y_a*(-k1 - k2 - k_s1 - k_s2) + y_a_dot*(-c1 - c2 - c_s1 - c_s2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_s1 - term_10*y_t2 - term_11*y_s2_dot - term_12*y_s2 + term_2*y_a + term_3*y_t1_dot + term_4*y_s1_dot + term_5*y_a_dot - term_9*y_t2_dot + theta*(-k1*term_13 - k2*term_14 - k_s1*term_15 - k_s2*term_16) + theta_dot*(-c1*term_13 - c2*term_14 - c_s1*term_15 - c_s2*term_16))/J
-        vehicle_acceleration_2 = (c_s1*y_a_dot + k_s1*y_a + term_1*theta + term_4*theta_dot - term_6 - term_7)/m_s1
-        vehicle_acceleration_3 = (c_s2*y_a_dot + k_s2*y_a - term_11*theta_dot - term_12*theta - term_8)/m_s2
-        vehicle_acceleration_4 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_19 + k1*y_a + term_0*theta + term_17 + term_18*velocity_1 + term_3*theta_dot + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_5 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_22 + k2*y_a - term_10*theta + term_20 + term_21*velocity_2 - term_9*theta_dot + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_17 - Lambda_1*term_26*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_24 - term_25) - c_t1*term_23*velocity_1 - deflection_1*k_t1*term_23 - term_18*term_19
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_20 - Lambda_2*term_26*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_24 + term_25) - c_t2*term_27*velocity_2 - deflection_2*k_t2*term_27 - term_21*term_22
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_2*c_t2
+        term_4 = Lambda_2*k_t2
+        term_5 = dr_2*u_dot
+        term_6 = Lambda_1**2
+        term_7 = Lambda_2**2
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + c_s1*y_s1_dot + c_s2*y_s2_dot + k1*y_t1 + k2*y_t2 + k_s1*y_s1 + k_s2*y_s2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_15*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t1_dot + term_const_11*y_s2 + term_const_12*y_s2_dot + term_const_13*y_t2 + term_const_14*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_s1 + term_const_8*y_s1_dot + term_const_9*y_t1)
+        vehicle_acceleration_2 = term_const_18*(c_s1*y_a_dot + k_s1*y_a + term_const_16*y_s1 + term_const_17*y_s1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_21*(c_s2*y_a_dot + k_s2*y_a + term_const_11*theta + term_const_12*theta_dot + term_const_19*y_s2 + term_const_20*y_s2_dot)
+        vehicle_acceleration_4 = term_const_24*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*velocity_1 + term_const_10*theta_dot + term_const_22*y_t1 + term_const_23*y_t1_dot + term_const_9*theta)
+        vehicle_acceleration_5 = term_const_27*(c2*y_a_dot + c_t2*term_5 + deflection_2*term_4 + k2*y_a + k_t2*r_2 + term_3*velocity_2 + term_const_13*theta + term_const_14*theta_dot + term_const_25*y_t2 + term_const_26*y_t2_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_28 + Lambda_1*term_2*term_const_29 + Lambda_1*term_const_30 + deflection_1*term_6*term_const_28 + term_0*y_t1_dot + term_1*y_t1 + term_6*term_const_29*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_31 + Lambda_2*term_5*term_const_32 + Lambda_2*term_const_33 + deflection_2*term_7*term_const_31 + term_3*y_t2_dot + term_4*y_t2 + term_7*term_const_32*velocity_2
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1776,25 +1819,22 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_1 = road_slope_end_1
         r_2 = road_end_2
         dr_2 = road_slope_end_2
-        term_6 = k_s1*y_s1
-        term_7 = c_s1*y_s1_dot
-        term_8 = c_s2*y_s2_dot + k_s2*y_s2
-        term_17 = k_t1*r_1
-        term_18 = Lambda_1*c_t1
-        term_19 = dr_1*u_dot
-        term_20 = k_t2*r_2
-        term_21 = Lambda_2*c_t2
-        term_22 = dr_2*u_dot
-        term_23 = Lambda_1**2
-        term_27 = Lambda_2**2
-        vehicle_acceleration_0 = (c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_2*theta + term_5*theta_dot + term_6 + term_7 + term_8 + y_a*(-k1 - k2 - k_s1 - k_s2) + y_a_dot*(-c1 - c2 - c_s1 - c_s2))/m_a
-        vehicle_acceleration_1 = (term_0*y_t1 + term_1*y_s1 - term_10*y_t2 - term_11*y_s2_dot - term_12*y_s2 + term_2*y_a + term_3*y_t1_dot + term_4*y_s1_dot + term_5*y_a_dot - term_9*y_t2_dot + theta*(-k1*term_13 - k2*term_14 - k_s1*term_15 - k_s2*term_16) + theta_dot*(-c1*term_13 - c2*term_14 - c_s1*term_15 - c_s2*term_16))/J
-        vehicle_acceleration_2 = (c_s1*y_a_dot + k_s1*y_a + term_1*theta + term_4*theta_dot - term_6 - term_7)/m_s1
-        vehicle_acceleration_3 = (c_s2*y_a_dot + k_s2*y_a - term_11*theta_dot - term_12*theta - term_8)/m_s2
-        vehicle_acceleration_4 = (Lambda_1*deflection_1*k_t1 + c1*y_a_dot + c_t1*term_19 + k1*y_a + term_0*theta + term_17 + term_18*velocity_1 + term_3*theta_dot + y_t1*(-k1 - k_t1) + y_t1_dot*(-c1 - c_t1))/m_t1
-        vehicle_acceleration_5 = (Lambda_2*deflection_2*k_t2 + c2*y_a_dot + c_t2*term_22 + k2*y_a - term_10*theta + term_20 + term_21*velocity_2 - term_9*theta_dot + y_t2*(-k2 - k_t2) + y_t2_dot*(-c2 - c_t2))/m_t2
-        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 - Lambda_1*term_17 - Lambda_1*term_26*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_24 - term_25) - c_t1*term_23*velocity_1 - deflection_1*k_t1*term_23 - term_18*term_19
-        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 - Lambda_2*term_20 - Lambda_2*term_26*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_24 + term_25) - c_t2*term_27*velocity_2 - deflection_2*k_t2*term_27 - term_21*term_22
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_2*c_t2
+        term_4 = Lambda_2*k_t2
+        term_5 = dr_2*u_dot
+        term_6 = Lambda_1**2
+        term_7 = Lambda_2**2
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + c_s1*y_s1_dot + c_s2*y_s2_dot + k1*y_t1 + k2*y_t2 + k_s1*y_s1 + k_s2*y_s2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_15*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t1_dot + term_const_11*y_s2 + term_const_12*y_s2_dot + term_const_13*y_t2 + term_const_14*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_s1 + term_const_8*y_s1_dot + term_const_9*y_t1)
+        vehicle_acceleration_2 = term_const_18*(c_s1*y_a_dot + k_s1*y_a + term_const_16*y_s1 + term_const_17*y_s1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_21*(c_s2*y_a_dot + k_s2*y_a + term_const_11*theta + term_const_12*theta_dot + term_const_19*y_s2 + term_const_20*y_s2_dot)
+        vehicle_acceleration_4 = term_const_24*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*velocity_1 + term_const_10*theta_dot + term_const_22*y_t1 + term_const_23*y_t1_dot + term_const_9*theta)
+        vehicle_acceleration_5 = term_const_27*(c2*y_a_dot + c_t2*term_5 + deflection_2*term_4 + k2*y_a + k_t2*r_2 + term_3*velocity_2 + term_const_13*theta + term_const_14*theta_dot + term_const_25*y_t2 + term_const_26*y_t2_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_28 + Lambda_1*term_2*term_const_29 + Lambda_1*term_const_30 + deflection_1*term_6*term_const_28 + term_0*y_t1_dot + term_1*y_t1 + term_6*term_const_29*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_31 + Lambda_2*term_5*term_const_32 + Lambda_2*term_const_33 + deflection_2*term_7*term_const_31 + term_3*y_t2_dot + term_4*y_t2 + term_7*term_const_32*velocity_2
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)

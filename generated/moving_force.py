@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ef19250ccac83c01018e282cd17e037a09cdd5e51cd02b9b14bacd45bc93dc8c
+# vbi-generated: sha256=33055281d9d10e9cd5e5068e370ae08adfe7533c358d98672b0842511a89a80c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "ef19250ccac83c01018e282cd17e037a09cdd5e51cd02b9b14bacd45bc93dc8c"
+INPUT_HASH = "33055281d9d10e9cd5e5068e370ae08adfe7533c358d98672b0842511a89a80c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -209,7 +209,8 @@ def _constants(params):
     a = params[2]
     P = params[3]
 
-    return (u0, v, a, P, )
+    term_const_0 = -P
+    return (u0, v, a, P, term_const_0, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -447,7 +448,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, P, ) = const
+    (u0, v, a, P, term_const_0, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -467,8 +468,8 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (2 operations)
-    contact_load_1 = -Lambda_1*P
+    # vehicle accelerations and mode-independent terms (1 operations)
+    contact_load_1 = Lambda_1*term_const_0
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
@@ -1049,7 +1050,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, P, ) = _constants(params)
+    (u0, v, a, P, term_const_0, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1082,6 +1083,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
     # cos and sin of pi (offset_k - offset_1) / L: contact k's angle from the first's
     rotation = numpy.empty((N_CONTACTS, 2))
+    # the contacts' positions at an instant (m), for the tabulated shapes: one inlined
+    # _table_blocks in a loop over the contacts (not one per contact and instant: each
+    # copy is typed and lowered again, 16 s of the tractor's compilation)
+    positions = numpy.empty(2 * N_CONTACTS)
     rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((0) - (0)) / L)
     # the vehicle's state at the step's start and at the stage
     # the start of the first step: shapes, road, flags, contact sums
@@ -1090,7 +1095,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     if sine:
         _sine_blocks(u + 0, u + 0, bridge, scale, dscale, rotation, shapes, first, first)
     else:
-        _table_blocks(u + 0, bridge, n_modes, shapes, first, 0)
+        positions[0] = u + 0
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
     road_end_1, road_slope_end_1 = road_at(road, u + 0)
     xi = u + 0
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
@@ -1124,14 +1131,17 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
             if sine:
                 _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
             else:
-                _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
-                _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
+                positions[0] = u_mid + 0
+                positions[1] = u_end + 0
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
         # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
         # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
-        contact_load_1 = -Lambda_1*P
+        contact_load_1 = Lambda_1*term_const_0
         # outputs at time[s]
         outputs[s, 0] = P
 
@@ -1168,7 +1178,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        contact_load_1 = -Lambda_1*P
+        contact_load_1 = Lambda_1*term_const_0
 
 
         for j in range(0, npad, LANES):
@@ -1190,7 +1200,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        contact_load_1 = -Lambda_1*P
+        contact_load_1 = Lambda_1*term_const_0
 
 
         for j in range(0, npad, LANES):
@@ -1212,7 +1222,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_end
         r_1 = road_end_1
         dr_1 = road_slope_end_1
-        contact_load_1 = -Lambda_1*P
+        contact_load_1 = Lambda_1*term_const_0
 
 
         for j in range(0, npad, LANES):

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ada4bfdd27e08c7f1cffcbb6c9458fe2771c0a8486eeb617a71948e9a91e4d85
+# vbi-generated: sha256=72ddfa2a23cb054c2535a43b2f0e3ece1195e2b61ed1946c6dae113adede2f9c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "ada4bfdd27e08c7f1cffcbb6c9458fe2771c0a8486eeb617a71948e9a91e4d85"
+INPUT_HASH = "72ddfa2a23cb054c2535a43b2f0e3ece1195e2b61ed1946c6dae113adede2f9c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -206,7 +206,12 @@ def _constants(params):
     mass = params[3]
     g = params[4]
 
-    return (u0, v, a, mass, g, )
+    term_const_0 = -g*mass
+    term_const_1 = -mass
+    term_const_2 = -2*mass
+    out_term_const_0 = 2*mass
+    out_term_const_1 = g*mass
+    return (u0, v, a, mass, g, term_const_0, term_const_1, term_const_2, out_term_const_0, out_term_const_1, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -445,7 +450,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, mass, g, ) = const
+    (u0, v, a, mass, g, term_const_0, term_const_1, term_const_2, out_term_const_0, out_term_const_1, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -474,11 +479,12 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
         dxdt[j] = x[nq + j]
     contact_mass = numpy.empty((N_CONTACTS, N_CONTACTS))
     # vehicle accelerations and mode-independent terms (22 operations)
-    term_0 = Lambda_1*mass
+    term_0 = Lambda_1*term_const_1
     term_1 = u_dot**2
-    term_2 = Lambda_1**2*mass
-    contact_load_1 = -curvature_1*term_1*term_2 - ddr_1*term_0*term_1 - dr_1*term_0*u_ddot - g*term_0 - slope_1*term_2*u_ddot - 2*slope_velocity_1*term_2*u_dot
-    contact_mass[0, 0] = term_2
+    term_2 = Lambda_1**2
+    term_3 = term_2*term_const_1
+    contact_load_1 = Lambda_1*term_const_0 + curvature_1*term_1*term_3 + ddr_1*term_0*term_1 + dr_1*term_0*u_ddot + slope_1*term_3*u_ddot + slope_velocity_1*term_2*term_const_2*u_dot
+    contact_mass[0, 0] = mass*term_2
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
@@ -520,10 +526,10 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     acceleration_1 = beam_acceleration[0]
     if row < 0:
         return
-    # outputs (21 operations)
+    # outputs (20 operations)
     out_term_0 = Lambda_1*mass
     out_term_1 = u_dot**2
-    out[row, 0] = acceleration_1*out_term_0 + curvature_1*out_term_0*out_term_1 + ddr_1*mass*out_term_1 + dr_1*mass*u_ddot + g*mass + out_term_0*slope_1*u_ddot + 2*out_term_0*slope_velocity_1*u_dot
+    out[row, 0] = Lambda_1*out_term_const_0*slope_velocity_1*u_dot + acceleration_1*out_term_0 + curvature_1*out_term_0*out_term_1 + ddr_1*mass*out_term_1 + dr_1*mass*u_ddot + out_term_0*slope_1*u_ddot + out_term_const_1
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)

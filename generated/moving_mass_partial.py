@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ce8ac9fee059fb76655601396fe566b864f35b9d8b61e4730622bf98990e2047
+# vbi-generated: sha256=cd2ba965aa1781eb9303ae59d29e9da06c68167963be2a9c72ccf8835c80915d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "ce8ac9fee059fb76655601396fe566b864f35b9d8b61e4730622bf98990e2047"
+INPUT_HASH = "cd2ba965aa1781eb9303ae59d29e9da06c68167963be2a9c72ccf8835c80915d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -206,7 +206,10 @@ def _constants(params):
     mass = params[3]
     g = params[4]
 
-    return (u0, v, a, mass, g, )
+    term_const_0 = -g*mass
+    term_const_1 = -mass
+    out_term_const_0 = g*mass
+    return (u0, v, a, mass, g, term_const_0, term_const_1, out_term_const_0, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -445,7 +448,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, mass, g, ) = const
+    (u0, v, a, mass, g, term_const_0, term_const_1, out_term_const_0, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -468,14 +471,14 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     for j in range(nq):
         dxdt[j] = x[nq + j]
     contact_mass = numpy.empty((N_CONTACTS, N_CONTACTS))
-    # vehicle accelerations and mode-independent terms (19 operations)
-    term_0 = Lambda_1*mass
+    # vehicle accelerations and mode-independent terms (18 operations)
+    term_0 = Lambda_1*term_const_1
     term_1 = term_0*u_dot**2
-    term_2 = Lambda_1**2*mass
-    term_3 = term_2*u_dot
-    contact_load_1 = -ddr_1*term_1 - dr_1*term_0*u_ddot - g*term_0 - slope_velocity_1*term_3
-    contact_moment_1 = -dr_1*term_1 - term_3*velocity_1
-    contact_mass[0, 0] = term_2
+    term_2 = Lambda_1**2
+    term_3 = term_2*term_const_1*u_dot
+    contact_load_1 = Lambda_1*term_const_0 + ddr_1*term_1 + dr_1*term_0*u_ddot + slope_velocity_1*term_3
+    contact_moment_1 = dr_1*term_1 + term_3*velocity_1
+    contact_mass[0, 0] = mass*term_2
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
@@ -517,8 +520,8 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     acceleration_1 = beam_acceleration[0]
     if row < 0:
         return
-    # outputs (11 operations)
-    out[row, 0] = Lambda_1*acceleration_1*mass + ddr_1*mass*u_dot**2 + dr_1*mass*u_ddot + g*mass
+    # outputs (10 operations)
+    out[row, 0] = Lambda_1*acceleration_1*mass + ddr_1*mass*u_dot**2 + dr_1*mass*u_ddot + out_term_const_0
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)

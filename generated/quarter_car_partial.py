@@ -1,4 +1,4 @@
-# vbi-generated: sha256=9fe80f9181e97e9ffb665dbcd1b2162fca0ad6c1f015449eb214c31707034f1b
+# vbi-generated: sha256=11dfbd618a8b063e6d7892cbb421e56716c0128a03a3a89a0b556f8a6aba9789
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "9fe80f9181e97e9ffb665dbcd1b2162fca0ad6c1f015449eb214c31707034f1b"
+INPUT_HASH = "11dfbd618a8b063e6d7892cbb421e56716c0128a03a3a89a0b556f8a6aba9789"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -253,8 +253,25 @@ def _constants(params):
     c_t = params[8]
     g = params[9]
 
-    lift_term_4 = g*(m_a + m_t)
-    return (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, lift_term_4, )
+    term_const_0 = -k_s
+    term_const_1 = -c_s
+    term_const_2 = 1.0/(m_a)
+    term_const_3 = -k_s - k_t
+    term_const_4 = -c_s - c_t
+    term_const_5 = 1.0/(m_t)
+    term_const_6 = -k_t
+    term_const_7 = -g*(m_a + m_t)
+    term_const_8 = -c_t
+    lift_term_shared_0 = g*(m_a + m_t)
+    lift_term_const_0 = -k_t
+    lift_term_const_1 = -c_t
+    lift_term_const_2 = -lift_term_shared_0
+    lift_term_const_3 = 1.0/(m_t)
+    lift_term_const_4 = lift_term_shared_0
+    out_term_const_0 = -k_t
+    out_term_const_1 = -c_t
+    out_term_const_2 = g*(m_a + m_t)
+    return (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -498,7 +515,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, lift_term_4, ) = const
+    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -522,25 +539,23 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (48 operations)
-    term_0 = c_s*y_a_dot + k_s*y_a
-    term_1 = k_t*r_1
-    term_2 = Lambda_1*c_t
-    term_3 = dr_1*u_dot
-    term_4 = Lambda_1**2
-    dxdt[nq + 0] = (c_s*y_t_dot + k_s*y_t - term_0)/m_a
-    dxdt[nq + 1] = (Lambda_1*deflection_1*k_t + c_t*term_3 + term_0 + term_1 + term_2*velocity_1 + y_t*(-k_s - k_t) + y_t_dot*(-c_s - c_t))/m_t
-    contact_load_1 = Lambda_1*c_t*y_t_dot - Lambda_1*g*(m_a + m_t) + Lambda_1*k_t*y_t - Lambda_1*term_1 - c_t*term_4*velocity_1 - deflection_1*k_t*term_4 - term_2*term_3
+    # vehicle accelerations and mode-independent terms (45 operations)
+    term_0 = Lambda_1*c_t
+    term_1 = Lambda_1*k_t
+    term_2 = dr_1*u_dot
+    term_3 = Lambda_1**2
+    dxdt[nq + 0] = term_const_2*(c_s*y_t_dot + k_s*y_t + term_const_0*y_a + term_const_1*y_a_dot)
+    dxdt[nq + 1] = term_const_5*(c_s*y_a_dot + c_t*term_2 + deflection_1*term_1 + k_s*y_a + k_t*r_1 + term_0*velocity_1 + term_const_3*y_t + term_const_4*y_t_dot)
+    contact_load_1 = Lambda_1*r_1*term_const_6 + Lambda_1*term_2*term_const_8 + Lambda_1*term_const_7 + deflection_1*term_3*term_const_6 + term_0*y_t_dot + term_1*y_t + term_3*term_const_8*velocity_1
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
-        lift_term_0 = k_t*r_1
-        lift_term_1 = c_t*velocity_1
-        lift_term_2 = deflection_1*k_t
-        lift_term_3 = c_t*dr_1*u_dot
-        lift_term_5 = Lambda_1**2
-        dxdt[nq + 1] += airborne_1*(-Lambda_1*lift_term_1 - Lambda_1*lift_term_2 + c_t*y_t_dot + k_t*y_t - lift_term_0 - lift_term_3 - lift_term_4)/m_t
-        contact_load_1 += airborne_1*(-Lambda_1*c_t*y_t_dot - Lambda_1*k_t*y_t + Lambda_1*lift_term_0 + Lambda_1*lift_term_3 + Lambda_1*lift_term_4 + lift_term_1*lift_term_5 + lift_term_2*lift_term_5)
+        lift_term_0 = Lambda_1*lift_term_const_0
+        lift_term_1 = Lambda_1*lift_term_const_1
+        lift_term_2 = dr_1*u_dot
+        lift_term_3 = Lambda_1**2
+        dxdt[nq + 1] += airborne_1*lift_term_const_3*(c_t*y_t_dot + deflection_1*lift_term_0 + k_t*y_t + lift_term_1*velocity_1 + lift_term_2*lift_term_const_1 + lift_term_const_0*r_1 + lift_term_const_2)
+        contact_load_1 += airborne_1*(Lambda_1*c_t*lift_term_2 + Lambda_1*k_t*r_1 + Lambda_1*lift_term_const_4 + c_t*lift_term_3*velocity_1 + deflection_1*k_t*lift_term_3 + lift_term_0*y_t + lift_term_1*y_t_dot)
     # modal accelerations, one mode at a time (5 operations per mode)
     for j in range(n_modes):
         q_i = x[N_VEHICLE + j]
@@ -552,8 +567,8 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
         dxdt[nq + N_VEHICLE + j] = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
     if row < 0:
         return
-    # outputs (17 operations)
-    out[row, 0] = gamma_1 * (Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot - c_t*y_t_dot + g*(m_a + m_t) + k_t*r_1 - k_t*y_t)
+    # outputs (15 operations)
+    out[row, 0] = gamma_1 * (Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + out_term_const_0*y_t + out_term_const_1*y_t_dot + out_term_const_2)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -1118,7 +1133,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, lift_term_4, ) = _constants(params)
+    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1151,6 +1166,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
     # cos and sin of pi (offset_k - offset_1) / L: contact k's angle from the first's
     rotation = numpy.empty((N_CONTACTS, 2))
+    # the contacts' positions at an instant (m), for the tabulated shapes: one inlined
+    # _table_blocks in a loop over the contacts (not one per contact and instant: each
+    # copy is typed and lowered again, 16 s of the tractor's compilation)
+    positions = numpy.empty(2 * N_CONTACTS)
     rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((0) - (0)) / L)
     # the vehicle's state at the step's start and at the stage
     start_0 = state0[0]
@@ -1167,7 +1186,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     if sine:
         _sine_blocks(u + 0, u + 0, bridge, scale, dscale, rotation, shapes, first, first)
     else:
-        _table_blocks(u + 0, bridge, n_modes, shapes, first, 0)
+        positions[0] = u + 0
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
     road_end_1, road_slope_end_1 = road_at(road, u + 0)
     xi = u + 0
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
@@ -1214,25 +1235,27 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
             if sine:
                 _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
             else:
-                _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
-                _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
+                positions[0] = u_mid + 0
+                positions[1] = u_end + 0
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
         # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
         # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
-        term_0 = c_s*y_a_dot + k_s*y_a
-        term_1 = k_t*r_1
-        term_2 = Lambda_1*c_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
-        vehicle_acceleration_0 = (c_s*y_t_dot + k_s*y_t - term_0)/m_a
-        vehicle_acceleration_1 = (Lambda_1*deflection_1*k_t + c_t*term_3 + term_0 + term_1 + term_2*velocity_1 + y_t*(-k_s - k_t) + y_t_dot*(-c_s - c_t))/m_t
-        contact_load_1 = Lambda_1*c_t*y_t_dot - Lambda_1*g*(m_a + m_t) + Lambda_1*k_t*y_t - Lambda_1*term_1 - c_t*term_4*velocity_1 - deflection_1*k_t*term_4 - term_2*term_3
+        term_0 = Lambda_1*c_t
+        term_1 = Lambda_1*k_t
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_s*y_t_dot + k_s*y_t + term_const_0*y_a + term_const_1*y_a_dot)
+        vehicle_acceleration_1 = term_const_5*(c_s*y_a_dot + c_t*term_2 + deflection_1*term_1 + k_s*y_a + k_t*r_1 + term_0*velocity_1 + term_const_3*y_t + term_const_4*y_t_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_6 + Lambda_1*term_2*term_const_8 + Lambda_1*term_const_7 + deflection_1*term_3*term_const_6 + term_0*y_t_dot + term_1*y_t + term_3*term_const_8*velocity_1
         accelerations[s, 0] = vehicle_acceleration_0
         accelerations[s, 1] = vehicle_acceleration_1
         # outputs at time[s]
-        outputs[s, 0] = gamma_1 * (Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot - c_t*y_t_dot + g*(m_a + m_t) + k_t*r_1 - k_t*y_t)
+        outputs[s, 0] = gamma_1 * (Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + out_term_const_0*y_t + out_term_const_1*y_t_dot + out_term_const_2)
 
         if s == n_steps:
             for j in range(n_modes):
@@ -1281,14 +1304,13 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = c_s*y_a_dot + k_s*y_a
-        term_1 = k_t*r_1
-        term_2 = Lambda_1*c_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
-        vehicle_acceleration_0 = (c_s*y_t_dot + k_s*y_t - term_0)/m_a
-        vehicle_acceleration_1 = (Lambda_1*deflection_1*k_t + c_t*term_3 + term_0 + term_1 + term_2*velocity_1 + y_t*(-k_s - k_t) + y_t_dot*(-c_s - c_t))/m_t
-        contact_load_1 = Lambda_1*c_t*y_t_dot - Lambda_1*g*(m_a + m_t) + Lambda_1*k_t*y_t - Lambda_1*term_1 - c_t*term_4*velocity_1 - deflection_1*k_t*term_4 - term_2*term_3
+        term_0 = Lambda_1*c_t
+        term_1 = Lambda_1*k_t
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_s*y_t_dot + k_s*y_t + term_const_0*y_a + term_const_1*y_a_dot)
+        vehicle_acceleration_1 = term_const_5*(c_s*y_a_dot + c_t*term_2 + deflection_1*term_1 + k_s*y_a + k_t*r_1 + term_0*velocity_1 + term_const_3*y_t + term_const_4*y_t_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_6 + Lambda_1*term_2*term_const_8 + Lambda_1*term_const_7 + deflection_1*term_3*term_const_6 + term_0*y_t_dot + term_1*y_t + term_3*term_const_8*velocity_1
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1324,14 +1346,13 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = c_s*y_a_dot + k_s*y_a
-        term_1 = k_t*r_1
-        term_2 = Lambda_1*c_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
-        vehicle_acceleration_0 = (c_s*y_t_dot + k_s*y_t - term_0)/m_a
-        vehicle_acceleration_1 = (Lambda_1*deflection_1*k_t + c_t*term_3 + term_0 + term_1 + term_2*velocity_1 + y_t*(-k_s - k_t) + y_t_dot*(-c_s - c_t))/m_t
-        contact_load_1 = Lambda_1*c_t*y_t_dot - Lambda_1*g*(m_a + m_t) + Lambda_1*k_t*y_t - Lambda_1*term_1 - c_t*term_4*velocity_1 - deflection_1*k_t*term_4 - term_2*term_3
+        term_0 = Lambda_1*c_t
+        term_1 = Lambda_1*k_t
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_s*y_t_dot + k_s*y_t + term_const_0*y_a + term_const_1*y_a_dot)
+        vehicle_acceleration_1 = term_const_5*(c_s*y_a_dot + c_t*term_2 + deflection_1*term_1 + k_s*y_a + k_t*r_1 + term_0*velocity_1 + term_const_3*y_t + term_const_4*y_t_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_6 + Lambda_1*term_2*term_const_8 + Lambda_1*term_const_7 + deflection_1*term_3*term_const_6 + term_0*y_t_dot + term_1*y_t + term_3*term_const_8*velocity_1
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1367,14 +1388,13 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_end
         r_1 = road_end_1
         dr_1 = road_slope_end_1
-        term_0 = c_s*y_a_dot + k_s*y_a
-        term_1 = k_t*r_1
-        term_2 = Lambda_1*c_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
-        vehicle_acceleration_0 = (c_s*y_t_dot + k_s*y_t - term_0)/m_a
-        vehicle_acceleration_1 = (Lambda_1*deflection_1*k_t + c_t*term_3 + term_0 + term_1 + term_2*velocity_1 + y_t*(-k_s - k_t) + y_t_dot*(-c_s - c_t))/m_t
-        contact_load_1 = Lambda_1*c_t*y_t_dot - Lambda_1*g*(m_a + m_t) + Lambda_1*k_t*y_t - Lambda_1*term_1 - c_t*term_4*velocity_1 - deflection_1*k_t*term_4 - term_2*term_3
+        term_0 = Lambda_1*c_t
+        term_1 = Lambda_1*k_t
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_s*y_t_dot + k_s*y_t + term_const_0*y_a + term_const_1*y_a_dot)
+        vehicle_acceleration_1 = term_const_5*(c_s*y_a_dot + c_t*term_2 + deflection_1*term_1 + k_s*y_a + k_t*r_1 + term_0*velocity_1 + term_const_3*y_t + term_const_4*y_t_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_6 + Lambda_1*term_2*term_const_8 + Lambda_1*term_const_7 + deflection_1*term_3*term_const_6 + term_0*y_t_dot + term_1*y_t + term_3*term_const_8*velocity_1
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)

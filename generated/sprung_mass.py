@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5e11305d25ae4d347a0277b3787ca65192eac4868e227914d38714f63e150cb9
+# vbi-generated: sha256=ea026ec672c894fd144142a4ded3a331b99f58fd7bda2c0accda030f0c886921
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "5e11305d25ae4d347a0277b3787ca65192eac4868e227914d38714f63e150cb9"
+INPUT_HASH = "ea026ec672c894fd144142a4ded3a331b99f58fd7bda2c0accda030f0c886921"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -230,8 +230,20 @@ def _constants(params):
     c_v = params[5]
     g = params[6]
 
-    lift_term_0 = g*m_v
-    return (u0, v, a, m_v, k_v, c_v, g, lift_term_0, )
+    term_const_0 = -k_v
+    term_const_1 = -c_v
+    term_const_2 = 1.0/(m_v)
+    term_const_3 = -g*m_v
+    lift_term_shared_0 = g*m_v
+    lift_term_const_0 = -k_v
+    lift_term_const_1 = -c_v
+    lift_term_const_2 = -lift_term_shared_0
+    lift_term_const_3 = 1.0/(m_v)
+    lift_term_const_4 = lift_term_shared_0
+    out_term_const_0 = -k_v
+    out_term_const_1 = -c_v
+    out_term_const_2 = g*m_v
+    return (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -472,7 +484,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_v, k_v, c_v, g, lift_term_0, ) = const
+    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -494,28 +506,26 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (37 operations)
-    term_0 = k_v*r_1
-    term_1 = c_v*velocity_1
-    term_2 = deflection_1*k_v
-    term_3 = c_v*u_dot
-    term_4 = dr_1*term_3
-    term_5 = slope_1*term_3
-    term_6 = Lambda_1**2
-    dxdt[nq + 0] = (Lambda_1*term_1 + Lambda_1*term_2 + Lambda_1*term_5 - c_v*y_v_dot - k_v*y_v + term_0 + term_4)/m_v
-    contact_load_1 = Lambda_1*c_v*y_v_dot - Lambda_1*g*m_v + Lambda_1*k_v*y_v - Lambda_1*term_0 - Lambda_1*term_4 - term_1*term_6 - term_2*term_6 - term_5*term_6
+    # vehicle accelerations and mode-independent terms (38 operations)
+    term_0 = Lambda_1*c_v
+    term_1 = Lambda_1*k_v
+    term_2 = dr_1*u_dot
+    term_3 = slope_1*u_dot
+    term_4 = Lambda_1**2
+    term_5 = term_4*term_const_1
+    dxdt[nq + 0] = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+    contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_4*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_5 + term_5*velocity_1
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
-        lift_term_1 = k_v*r_1
-        lift_term_2 = c_v*velocity_1
-        lift_term_3 = deflection_1*k_v
-        lift_term_4 = c_v*u_dot
-        lift_term_5 = dr_1*lift_term_4
-        lift_term_6 = lift_term_4*slope_1
-        lift_term_7 = Lambda_1**2
-        dxdt[nq + 0] += airborne_1*(-Lambda_1*lift_term_2 - Lambda_1*lift_term_3 - Lambda_1*lift_term_6 + c_v*y_v_dot + k_v*y_v - lift_term_0 - lift_term_1 - lift_term_5)/m_v
-        contact_load_1 += airborne_1*(-Lambda_1*c_v*y_v_dot - Lambda_1*k_v*y_v + Lambda_1*lift_term_0 + Lambda_1*lift_term_1 + Lambda_1*lift_term_5 + lift_term_2*lift_term_7 + lift_term_3*lift_term_7 + lift_term_6*lift_term_7)
+        lift_term_0 = Lambda_1*lift_term_const_0
+        lift_term_1 = Lambda_1*lift_term_const_1
+        lift_term_2 = dr_1*u_dot
+        lift_term_3 = slope_1*u_dot
+        lift_term_4 = Lambda_1**2
+        lift_term_5 = c_v*lift_term_4
+        dxdt[nq + 0] += airborne_1*lift_term_const_3*(c_v*y_v_dot + deflection_1*lift_term_0 + k_v*y_v + lift_term_1*lift_term_3 + lift_term_1*velocity_1 + lift_term_2*lift_term_const_1 + lift_term_const_0*r_1 + lift_term_const_2)
+        contact_load_1 += airborne_1*(Lambda_1*c_v*lift_term_2 + Lambda_1*k_v*r_1 + Lambda_1*lift_term_const_4 + deflection_1*k_v*lift_term_4 + lift_term_0*y_v + lift_term_1*y_v_dot + lift_term_3*lift_term_5 + lift_term_5*velocity_1)
     # modal accelerations, one mode at a time (5 operations per mode)
     for j in range(n_modes):
         q_i = x[N_VEHICLE + j]
@@ -527,9 +537,9 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
         dxdt[nq + N_VEHICLE + j] = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
     if row < 0:
         return
-    # outputs (19 operations)
+    # outputs (18 operations)
     out_term_0 = Lambda_1*c_v
-    out[row, 0] = gamma_1 * (Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot - c_v*y_v_dot + g*m_v + k_v*r_1 - k_v*y_v + out_term_0*slope_1*u_dot + out_term_0*velocity_1)
+    out[row, 0] = gamma_1 * (Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_const_0*y_v + out_term_const_1*y_v_dot + out_term_const_2)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -1094,7 +1104,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_v, k_v, c_v, g, lift_term_0, ) = _constants(params)
+    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1127,6 +1137,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
     # cos and sin of pi (offset_k - offset_1) / L: contact k's angle from the first's
     rotation = numpy.empty((N_CONTACTS, 2))
+    # the contacts' positions at an instant (m), for the tabulated shapes: one inlined
+    # _table_blocks in a loop over the contacts (not one per contact and instant: each
+    # copy is typed and lowered again, 16 s of the tractor's compilation)
+    positions = numpy.empty(2 * N_CONTACTS)
     rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((0) - (0)) / L)
     # the vehicle's state at the step's start and at the stage
     start_0 = state0[0]
@@ -1139,7 +1153,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     if sine:
         _sine_blocks(u + 0, u + 0, bridge, scale, dscale, rotation, shapes, first, first)
     else:
-        _table_blocks(u + 0, bridge, n_modes, shapes, first, 0)
+        positions[0] = u + 0
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
     road_end_1, road_slope_end_1 = road_at(road, u + 0)
     xi = u + 0
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
@@ -1187,26 +1203,28 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
             if sine:
                 _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
             else:
-                _table_blocks(u_mid + 0, bridge, n_modes, shapes, middle, 0)
-                _table_blocks(u_end + 0, bridge, n_modes, shapes, final, 0)
+                positions[0] = u_mid + 0
+                positions[1] = u_end + 0
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
         # stage 1 at t (with the outputs and accelerations of time[s]; at the grid's last
         # row these alone, under the last step's flags)
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
-        term_0 = k_v*r_1
-        term_1 = c_v*velocity_1
-        term_2 = deflection_1*k_v
-        term_3 = c_v*u_dot
-        term_4 = dr_1*term_3
-        term_5 = slope_1*term_3
-        term_6 = Lambda_1**2
-        vehicle_acceleration_0 = (Lambda_1*term_1 + Lambda_1*term_2 + Lambda_1*term_5 - c_v*y_v_dot - k_v*y_v + term_0 + term_4)/m_v
-        contact_load_1 = Lambda_1*c_v*y_v_dot - Lambda_1*g*m_v + Lambda_1*k_v*y_v - Lambda_1*term_0 - Lambda_1*term_4 - term_1*term_6 - term_2*term_6 - term_5*term_6
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_1**2
+        term_5 = term_4*term_const_1
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_4*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_5 + term_5*velocity_1
         accelerations[s, 0] = vehicle_acceleration_0
         # outputs at time[s]
         out_term_0 = Lambda_1*c_v
-        outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot - c_v*y_v_dot + g*m_v + k_v*r_1 - k_v*y_v + out_term_0*slope_1*u_dot + out_term_0*velocity_1)
+        outputs[s, 0] = gamma_1 * (Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_const_0*y_v + out_term_const_1*y_v_dot + out_term_const_2)
 
         if s == n_steps:
             for j in range(n_modes):
@@ -1254,15 +1272,14 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = k_v*r_1
-        term_1 = c_v*velocity_1
-        term_2 = deflection_1*k_v
-        term_3 = c_v*u_dot
-        term_4 = dr_1*term_3
-        term_5 = slope_1*term_3
-        term_6 = Lambda_1**2
-        vehicle_acceleration_0 = (Lambda_1*term_1 + Lambda_1*term_2 + Lambda_1*term_5 - c_v*y_v_dot - k_v*y_v + term_0 + term_4)/m_v
-        contact_load_1 = Lambda_1*c_v*y_v_dot - Lambda_1*g*m_v + Lambda_1*k_v*y_v - Lambda_1*term_0 - Lambda_1*term_4 - term_1*term_6 - term_2*term_6 - term_5*term_6
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_1**2
+        term_5 = term_4*term_const_1
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_4*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_5 + term_5*velocity_1
 
         increment_0 += 2.0 * y_v_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1297,15 +1314,14 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = k_v*r_1
-        term_1 = c_v*velocity_1
-        term_2 = deflection_1*k_v
-        term_3 = c_v*u_dot
-        term_4 = dr_1*term_3
-        term_5 = slope_1*term_3
-        term_6 = Lambda_1**2
-        vehicle_acceleration_0 = (Lambda_1*term_1 + Lambda_1*term_2 + Lambda_1*term_5 - c_v*y_v_dot - k_v*y_v + term_0 + term_4)/m_v
-        contact_load_1 = Lambda_1*c_v*y_v_dot - Lambda_1*g*m_v + Lambda_1*k_v*y_v - Lambda_1*term_0 - Lambda_1*term_4 - term_1*term_6 - term_2*term_6 - term_5*term_6
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_1**2
+        term_5 = term_4*term_const_1
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_4*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_5 + term_5*velocity_1
 
         increment_0 += 2.0 * y_v_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1340,15 +1356,14 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_end
         r_1 = road_end_1
         dr_1 = road_slope_end_1
-        term_0 = k_v*r_1
-        term_1 = c_v*velocity_1
-        term_2 = deflection_1*k_v
-        term_3 = c_v*u_dot
-        term_4 = dr_1*term_3
-        term_5 = slope_1*term_3
-        term_6 = Lambda_1**2
-        vehicle_acceleration_0 = (Lambda_1*term_1 + Lambda_1*term_2 + Lambda_1*term_5 - c_v*y_v_dot - k_v*y_v + term_0 + term_4)/m_v
-        contact_load_1 = Lambda_1*c_v*y_v_dot - Lambda_1*g*m_v + Lambda_1*k_v*y_v - Lambda_1*term_0 - Lambda_1*term_4 - term_1*term_6 - term_2*term_6 - term_5*term_6
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_1**2
+        term_5 = term_4*term_const_1
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_4*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_5 + term_5*velocity_1
 
         start_0 = start_0 + sixth * (increment_0 + y_v_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)

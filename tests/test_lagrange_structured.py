@@ -102,3 +102,48 @@ def test_solved_accelerations_with_inverse_mass_placeholders(derivation):
     quarter = {}
     derivation("quarter_car", "generic").solved_accelerations(placeholders=quarter)
     assert quarter == {}
+
+
+def test_hoist_parameters_lifts_every_parameter_only_subexpression_and_keeps_the_value():
+    """derivation.codegen.hoist_parameters: substituting its constants back (in reverse
+    order of definition) gives the original expressions exactly; what stays in a hoisted
+    expression has no compound subexpression of the parameters alone; each constant is
+    computed from the parameters and the constants defined before it."""
+    from vbi.derivation.codegen import hoist_parameters
+
+    y, z = sp.symbols("y z")  # the state (not parameters)
+    parameters = (a, b, c, d, k1, k2, k3, m, g)
+    exprs = [k1 * k2 * x + (m + a) * y / (b * c) - 3 * z + k1 * k2 + g,
+             x * y * k1 * k2 + sp.sqrt(k3) * (x + m * g) ** 2,
+             -k1 * x + 2 * y, k1 * x, (a + b) / (x + c * d)]
+    hoisted, constants = hoist_parameters(exprs, parameters, "term_")
+    defined = set(parameters)
+    for symbol, value in constants:
+        assert value.free_symbols <= defined, (symbol, value)
+        defined.add(symbol)
+
+    def compound_of_parameters(e):
+        """subexpressions of the parameters alone that are not one symbol: a compound
+        node, or two or more factors (terms) of one product (sum) with a parameter"""
+        found = []
+        for s in sp.preorder_traversal(e):
+            if not s.is_Atom and s.free_symbols and s.free_symbols <= set(parameters):
+                found.append(s)
+            elif s.is_Add or s.is_Mul:
+                own = [t for t in s.args if t.free_symbols <= set(parameters)]
+                if len(own) > 1 and any(t.free_symbols for t in own):
+                    found.append(s)
+        return found
+
+    for e in hoisted:
+        assert not compound_of_parameters(e), e
+    back = list(hoisted)
+    for symbol, value in reversed(constants):
+        back = [h.xreplace({symbol: value}) for h in back]
+    for original, restored in zip(exprs, back, strict=True):
+        assert sp.simplify(original - restored) == 0
+    # k1*k2 is one constant wherever it stands; a single parameter stays itself
+    assert hoisted[3] == k1 * x
+    assert len({v for _, v in constants if v == k1 * k2}) <= 1
+    # no parameters: nothing is hoisted
+    assert hoist_parameters(exprs, (), "term_") == (exprs, [])
