@@ -248,6 +248,11 @@ def kernel_context(derived: Derived) -> dict:
                              for n in derived.outputs]
 
     parameters = [printer.doprint(p) for p in derived.parameters]
+    # what a stage reads of the per-run constants: the parameters and the hoisted terms
+    # its code names (not the intermediates shared among the constants alone)
+    constant_names = parameters + [
+        name for name, _ in outer.constants + lift.constants + outputs_block.constants
+        if name in _names_in(outer, inner, lift, outputs_block)]
     units = {**derived.model.units, **_engine_units()}
     used = sorted(s.name for s in set().union(*(sp.sympify(e).free_symbols for e in
                                                 vehicle + loads + moments + masses + [modal]
@@ -306,6 +311,7 @@ def kernel_context(derived: Derived) -> dict:
         fused_sums=fused_sums,
         outer=outer,
         inner=inner,
+        constant_names=constant_names,
         lift=lift,
         outputs=outputs_block,
         contact_symbols=[dict(shape=printer.doprint(p), slope=printer.doprint(d),
@@ -348,12 +354,21 @@ def render_traffic(models, contexts: dict | None = None) -> str:
         context["traffic_targets"] = [
             re.sub(r"contact_mass\[(\d+), (\d+)\]", r"masses[c0 + \1, c0 + \2]", target)
             for target in context["outer"].local_targets]
-        context["constant_names"] = context["parameters"] + [
-            name for name, _ in (context["outer"].constants + context["lift"].constants
-                                 + context["outputs"].constants)]
+        # each function loads the constants its own code names (u_dot = v + a t: v, a)
+        index = {name: k for k, name in enumerate(context["constant_names"])}
+        for key, block in (("stage_constants", context["outer"]),
+                           ("output_constants", context["outputs"])):
+            used = _names_in(block) | {"v", "a"}
+            context[key] = [(k, name) for name, k in index.items() if name in used]
         blocks.append(context)
     return environment().get_template("traffic.py.j2").render(
         models=blocks, hash=traffic_hash(models), sympy_version=sp.__version__)
+
+
+def _names_in(*blocks) -> set:
+    """The identifiers the terms and results of code blocks name."""
+    code = [c for b in blocks for c in [v for _, v in b.terms] + list(b.results)]
+    return set(re.findall(r"[A-Za-z_]\w*", " ".join(code)))
 
 
 def _vehicle_form(acceleration, mass, row, variables, inverse):

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=4060ea09764af93ddf96344fef90fb877f43b2b5293fff4d439a909e147c0650
+# vbi-generated: sha256=113fc29e2525e6f86b26761c50192474a7ef1899c714ce8b58b105e68cca9586
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "4060ea09764af93ddf96344fef90fb877f43b2b5293fff4d439a909e147c0650"
+INPUT_HASH = "113fc29e2525e6f86b26761c50192474a7ef1899c714ce8b58b105e68cca9586"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -355,7 +355,8 @@ def vehicle_mass(params):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _constants(params):
     """The parameters and the terms of the parameters alone, computed once per run: a tuple
-    the stages read from registers (a stage never reloads or recomputes them)."""
+    the stages read from registers (a stage never reloads or recomputes them), of the
+    terms the stages name (not the intermediates shared among the constants alone)."""
     u0 = params[0]
     v = params[1]
     a = params[2]
@@ -456,7 +457,7 @@ def _constants(params):
     out_term_const_3 = -k_t2
     out_term_const_4 = -c_t2
     out_term_const_5 = out_term_shared_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_shared_0 + out_term_shared_1)
-    return (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_shared_7, term_shared_8, term_shared_9, term_shared_10, term_shared_11, term_shared_12, term_shared_13, term_shared_14, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_shared_3, lift_term_shared_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_shared_1, out_term_shared_2, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
+    return (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -718,7 +719,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_shared_7, term_shared_8, term_shared_9, term_shared_10, term_shared_11, term_shared_12, term_shared_13, term_shared_14, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_shared_3, lift_term_shared_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_shared_1, out_term_shared_2, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
+    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -1416,7 +1417,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_shared_7, term_shared_8, term_shared_9, term_shared_10, term_shared_11, term_shared_12, term_shared_13, term_shared_14, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_shared_3, lift_term_shared_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_shared_1, out_term_shared_2, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
+    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, term_const_24, term_const_25, term_const_26, term_const_27, term_const_28, term_const_29, term_const_30, term_const_31, term_const_32, term_const_33, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0

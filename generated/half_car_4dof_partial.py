@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f98b649610f38d3286238e6114087203a296712eb82dde7fd80ed2f4a86426ad
+# vbi-generated: sha256=f379513971f22f28569365ad54afd8a5a9908507135896b39b1d349cb3ea2c04
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "f98b649610f38d3286238e6114087203a296712eb82dde7fd80ed2f4a86426ad"
+INPUT_HASH = "f379513971f22f28569365ad54afd8a5a9908507135896b39b1d349cb3ea2c04"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2
@@ -299,7 +299,8 @@ def vehicle_mass(params):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _constants(params):
     """The parameters and the terms of the parameters alone, computed once per run: a tuple
-    the stages read from registers (a stage never reloads or recomputes them)."""
+    the stages read from registers (a stage never reloads or recomputes them), of the
+    terms the stages name (not the intermediates shared among the constants alone)."""
     u0 = params[0]
     v = params[1]
     a = params[2]
@@ -370,7 +371,7 @@ def _constants(params):
     out_term_const_3 = -k_t2
     out_term_const_4 = -c_t2
     out_term_const_5 = out_term_shared_0*(b1*m_a + b1*m_t2 + b2*m_t2)
-    return (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
+    return (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -624,7 +625,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
+    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -1306,7 +1307,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_shared_0, term_shared_1, term_shared_2, term_shared_3, term_shared_4, term_shared_5, term_shared_6, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_shared_0, lift_term_shared_1, lift_term_shared_2, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_shared_0, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
+    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, term_const_19, term_const_20, term_const_21, term_const_22, term_const_23, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=33055281d9d10e9cd5e5068e370ae08adfe7533c358d98672b0842511a89a80c
+# vbi-generated: sha256=ac5e3cced69c30137eb08c99e0d9289b412b52d81cd41cc862222992ec099388
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "33055281d9d10e9cd5e5068e370ae08adfe7533c358d98672b0842511a89a80c"
+INPUT_HASH = "ac5e3cced69c30137eb08c99e0d9289b412b52d81cd41cc862222992ec099388"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -203,7 +203,8 @@ def vehicle_mass(params):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _constants(params):
     """The parameters and the terms of the parameters alone, computed once per run: a tuple
-    the stages read from registers (a stage never reloads or recomputes them)."""
+    the stages read from registers (a stage never reloads or recomputes them), of the
+    terms the stages name (not the intermediates shared among the constants alone)."""
     u0 = params[0]
     v = params[1]
     a = params[2]

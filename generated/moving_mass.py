@@ -1,4 +1,4 @@
-# vbi-generated: sha256=72ddfa2a23cb054c2535a43b2f0e3ece1195e2b61ed1946c6dae113adede2f9c
+# vbi-generated: sha256=16169b74e08098c3bb072880da917a90eb9c6636aad5c79b26d7a5acdf4abacb
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "72ddfa2a23cb054c2535a43b2f0e3ece1195e2b61ed1946c6dae113adede2f9c"
+INPUT_HASH = "16169b74e08098c3bb072880da917a90eb9c6636aad5c79b26d7a5acdf4abacb"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -199,7 +199,8 @@ def vehicle_mass(params):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _constants(params):
     """The parameters and the terms of the parameters alone, computed once per run: a tuple
-    the stages read from registers (a stage never reloads or recomputes them)."""
+    the stages read from registers (a stage never reloads or recomputes them), of the
+    terms the stages name (not the intermediates shared among the constants alone)."""
     u0 = params[0]
     v = params[1]
     a = params[2]

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=cd2ba965aa1781eb9303ae59d29e9da06c68167963be2a9c72ccf8835c80915d
+# vbi-generated: sha256=4550fa062bc25ec3a26dea67a70171315618e9f3a4fafaaf90c8c3820ce1f08b
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "cd2ba965aa1781eb9303ae59d29e9da06c68167963be2a9c72ccf8835c80915d"
+INPUT_HASH = "4550fa062bc25ec3a26dea67a70171315618e9f3a4fafaaf90c8c3820ce1f08b"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -199,7 +199,8 @@ def vehicle_mass(params):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _constants(params):
     """The parameters and the terms of the parameters alone, computed once per run: a tuple
-    the stages read from registers (a stage never reloads or recomputes them)."""
+    the stages read from registers (a stage never reloads or recomputes them), of the
+    terms the stages name (not the intermediates shared among the constants alone)."""
     u0 = params[0]
     v = params[1]
     a = params[2]

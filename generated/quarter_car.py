@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a96f2223b5d03144ae83c393d3806154bbf9853abf4eb893003bb41c32b9c2f2
+# vbi-generated: sha256=b9012933df4abd1178ac34e6b28894c97b9dcafdb115f3993170dd3087ed7ebb
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "a96f2223b5d03144ae83c393d3806154bbf9853abf4eb893003bb41c32b9c2f2"
+INPUT_HASH = "b9012933df4abd1178ac34e6b28894c97b9dcafdb115f3993170dd3087ed7ebb"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -241,7 +241,8 @@ def vehicle_mass(params):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _constants(params):
     """The parameters and the terms of the parameters alone, computed once per run: a tuple
-    the stages read from registers (a stage never reloads or recomputes them)."""
+    the stages read from registers (a stage never reloads or recomputes them), of the
+    terms the stages name (not the intermediates shared among the constants alone)."""
     u0 = params[0]
     v = params[1]
     a = params[2]
@@ -271,7 +272,7 @@ def _constants(params):
     out_term_const_0 = -k_t
     out_term_const_1 = -c_t
     out_term_const_2 = g*(m_a + m_t)
-    return (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
+    return (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -515,7 +516,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
+    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -1138,7 +1139,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
+    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0

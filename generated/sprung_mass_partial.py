@@ -1,4 +1,4 @@
-# vbi-generated: sha256=425de83a465d84ed53525af4eeb61c75763f9bc2b74b375f6d444aef463e9b94
+# vbi-generated: sha256=06d023014d19ce568b40173546991f50f33001af1dc9beebab9edb47031c1e90
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "425de83a465d84ed53525af4eeb61c75763f9bc2b74b375f6d444aef463e9b94"
+INPUT_HASH = "06d023014d19ce568b40173546991f50f33001af1dc9beebab9edb47031c1e90"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -221,7 +221,8 @@ def vehicle_mass(params):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _constants(params):
     """The parameters and the terms of the parameters alone, computed once per run: a tuple
-    the stages read from registers (a stage never reloads or recomputes them)."""
+    the stages read from registers (a stage never reloads or recomputes them), of the
+    terms the stages name (not the intermediates shared among the constants alone)."""
     u0 = params[0]
     v = params[1]
     a = params[2]
@@ -243,7 +244,7 @@ def _constants(params):
     out_term_const_0 = -k_v
     out_term_const_1 = -c_v
     out_term_const_2 = g*m_v
-    return (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
+    return (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -484,7 +485,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
+    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -1099,7 +1100,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_shared_0, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
+    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
