@@ -91,6 +91,27 @@ def test_simply_supported_fe_matches_the_sines():
     np.testing.assert_allclose(auto.omega, exact.omega, rtol=1e-5)
 
 
+def test_dense_and_sparse_eigensolvers_give_the_same_modes(monkeypatch):
+    """BeamModel.modes solves small models by dense eigh, larger ones by ARPACK shift-invert
+    (fe.SPARSE_DOFS): on the same models (a two-span beam of 78 free DOFs and a simply
+    supported one of 160, the largest solved dense) both give the same omega to 1e-12 and
+    the same mass-normalised, signed shapes and slopes to 1e-9 of their largest value."""
+    import vbi.bridge.fe as fe
+
+    models = [(bridge(spans=[40.0, 60.0], supports=["pinned", "pinned", "fixed"],
+                      method="fe", modes=4, elements=40).model, 4),
+              (bridge(method="fe", modes=8, elements=80).model, 8)]
+    assert [m.free_dofs().size for m, _ in models] == [78, fe.SPARSE_DOFS]
+    for model, n in models:
+        dense = model.modes(n)
+        monkeypatch.setattr(fe, "SPARSE_DOFS", 0)
+        sparse = model.modes(n)
+        monkeypatch.undo()
+        np.testing.assert_allclose(dense[0], sparse[0], rtol=1e-12)
+        for a, b in zip(dense[1:], sparse[1:], strict=True):
+            assert np.abs(a - b).max() <= 1e-9 * np.abs(b).max()
+
+
 @pytest.mark.parametrize("supports, equation", [
     (["fixed", "fixed"], fixed_fixed),
     (["fixed", "free"], fixed_free),

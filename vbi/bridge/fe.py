@@ -47,10 +47,12 @@ ELEMENTS_PER_SPAN = 20
 #: fewest elements per half-wavelength of the highest mode an explicit mesh may have
 #: (its frequency is then within about 1e-3 of the converged value)
 MIN_ELEMENTS_PER_HALF_WAVE = 3
-#: models with more free DOFs use sparse shift-invert (ARPACK) instead of dense eigh:
-#: measured as fast from about 80 DOFs, and hardly slowed by BLAS threads competing on a
-#: busy machine, which slow the dense solver several times
-SPARSE_DOFS = 60
+#: models with more free DOFs use sparse shift-invert (ARPACK) instead of dense eigh
+#: (subset of the n largest 1 / omega^2). Measured on this 2-core machine, min of 7, dense
+#: / sparse: 0.48 / 2.3 ms at 80 DOFs, 1.2 / 2.4 at 120, 3.2 / 3.3 at 160, 4.8 / 7 at 200,
+#: 9 / 8 at 240, 10 / 6.2 at 320, 253 / 47 at 1280; with both cores busy (one process in
+#: BLAS matrix products) 0.9 / 2.5 at 120 and 1.9 / 3.4 at 160: dense up to 160
+SPARSE_DOFS = 160
 
 
 @dataclass(frozen=True, eq=False)
