@@ -250,9 +250,10 @@ def kernel_context(derived: Derived) -> dict:
     parameters = [printer.doprint(p) for p in derived.parameters]
     # what a stage reads of the per-run constants: the parameters and the hoisted terms
     # its code names (not the intermediates shared among the constants alone)
+    named = _names_in(outer, inner, lift, outputs_block)
     constant_names = parameters + [
         name for name, _ in outer.constants + lift.constants + outputs_block.constants
-        if name in _names_in(outer, inner, lift, outputs_block)]
+        if name in named]
     units = {**derived.model.units, **_engine_units()}
     used = sorted(s.name for s in set().union(*(sp.sympify(e).free_symbols for e in
                                                 vehicle + loads + moments + masses + [modal]

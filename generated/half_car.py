@@ -1,4 +1,4 @@
-# vbi-generated: sha256=113fc29e2525e6f86b26761c50192474a7ef1899c714ce8b58b105e68cca9586
+# vbi-generated: sha256=f0396ec7aee3e1ba482f5c20d7ca4ac067808ebba2495fe2e598a02a52707069
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "113fc29e2525e6f86b26761c50192474a7ef1899c714ce8b58b105e68cca9586"
+INPUT_HASH = "f0396ec7aee3e1ba482f5c20d7ca4ac067808ebba2495fe2e598a02a52707069"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=94ba3bd86eed53a8b6d639e5bc7139d45b3caa5167d49048912fe491ed761f48
+# vbi-generated: sha256=a8e35097a80e7eb1c06a4f4a7607a0bae2ec5db4c0aa6f699ddc7525c8c68008
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "94ba3bd86eed53a8b6d639e5bc7139d45b3caa5167d49048912fe491ed761f48"
+INPUT_HASH = "a8e35097a80e7eb1c06a4f4a7607a0bae2ec5db4c0aa6f699ddc7525c8c68008"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

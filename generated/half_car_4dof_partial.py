@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f379513971f22f28569365ad54afd8a5a9908507135896b39b1d349cb3ea2c04
+# vbi-generated: sha256=caea54cbd68236a90ec8912e6ff16915c526bcc1b86530205dfe67dcd80b5e3d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "f379513971f22f28569365ad54afd8a5a9908507135896b39b1d349cb3ea2c04"
+INPUT_HASH = "caea54cbd68236a90ec8912e6ff16915c526bcc1b86530205dfe67dcd80b5e3d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

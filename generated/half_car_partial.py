@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5886c7781849726641a50e67f2a7f13197e4db603a004a5834b71d1e9c541843
+# vbi-generated: sha256=14bca85c69854abf577fa303818b58cfa4277735933dcb7bf4213cb65c38dfb1
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "5886c7781849726641a50e67f2a7f13197e4db603a004a5834b71d1e9c541843"
+INPUT_HASH = "14bca85c69854abf577fa303818b58cfa4277735933dcb7bf4213cb65c38dfb1"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ac5e3cced69c30137eb08c99e0d9289b412b52d81cd41cc862222992ec099388
+# vbi-generated: sha256=7f84b88eb5e0d7525263479b933d75dd9466acf5243e4321aafbb7fcbd1b4ead
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "ac5e3cced69c30137eb08c99e0d9289b412b52d81cd41cc862222992ec099388"
+INPUT_HASH = "7f84b88eb5e0d7525263479b933d75dd9466acf5243e4321aafbb7fcbd1b4ead"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=16169b74e08098c3bb072880da917a90eb9c6636aad5c79b26d7a5acdf4abacb
+# vbi-generated: sha256=377af42f273f278e712e7c53dfc153c448c161f9e820d0779815e4c58614d4e4
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "16169b74e08098c3bb072880da917a90eb9c6636aad5c79b26d7a5acdf4abacb"
+INPUT_HASH = "377af42f273f278e712e7c53dfc153c448c161f9e820d0779815e4c58614d4e4"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

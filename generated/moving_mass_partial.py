@@ -1,4 +1,4 @@
-# vbi-generated: sha256=4550fa062bc25ec3a26dea67a70171315618e9f3a4fafaaf90c8c3820ce1f08b
+# vbi-generated: sha256=bf70291942e1d640763ad7804ce12c3d71345b4af9342f52001d14d943a5dbf5
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "4550fa062bc25ec3a26dea67a70171315618e9f3a4fafaaf90c8c3820ce1f08b"
+INPUT_HASH = "bf70291942e1d640763ad7804ce12c3d71345b4af9342f52001d14d943a5dbf5"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

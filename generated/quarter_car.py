@@ -1,4 +1,4 @@
-# vbi-generated: sha256=b9012933df4abd1178ac34e6b28894c97b9dcafdb115f3993170dd3087ed7ebb
+# vbi-generated: sha256=7c85602918917acf2e2cd647527b0f83820477533b8a539eac47bf7da1d12c3c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "b9012933df4abd1178ac34e6b28894c97b9dcafdb115f3993170dd3087ed7ebb"
+INPUT_HASH = "7c85602918917acf2e2cd647527b0f83820477533b8a539eac47bf7da1d12c3c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=4ae585d11bb0e0694e3df5b502eb8b32e58f2310b7130eca35bd2c1903ae7a8f
+# vbi-generated: sha256=5903923faa5af51ecff7f03aaef10ce11e7bbdc21258ea87944d43f7544b0c53
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "4ae585d11bb0e0694e3df5b502eb8b32e58f2310b7130eca35bd2c1903ae7a8f"
+INPUT_HASH = "5903923faa5af51ecff7f03aaef10ce11e7bbdc21258ea87944d43f7544b0c53"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

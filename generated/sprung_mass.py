@@ -1,4 +1,4 @@
-# vbi-generated: sha256=9aa7a16b75c012ac697a1e2df3ea1e1c3021cf4b4e672f150a5cf6186f86e092
+# vbi-generated: sha256=3a307a70e659ec2c7712b4d3878c85a5f01718aa309abdb4790dffba2b93908a
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "9aa7a16b75c012ac697a1e2df3ea1e1c3021cf4b4e672f150a5cf6186f86e092"
+INPUT_HASH = "3a307a70e659ec2c7712b4d3878c85a5f01718aa309abdb4790dffba2b93908a"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

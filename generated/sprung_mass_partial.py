@@ -1,4 +1,4 @@
-# vbi-generated: sha256=06d023014d19ce568b40173546991f50f33001af1dc9beebab9edb47031c1e90
+# vbi-generated: sha256=d1ef0ceab852a58bdf82a44ac78daad61d074006023bdc299611698f01f05e4d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "06d023014d19ce568b40173546991f50f33001af1dc9beebab9edb47031c1e90"
+INPUT_HASH = "d1ef0ceab852a58bdf82a44ac78daad61d074006023bdc299611698f01f05e4d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=aa123c0cb2bbb2abb32c72ed627ae2ddf3978f2deac50e9bb13793a7e79d42af
+# vbi-generated: sha256=521da1729e4e2d657c57b4acd7b10b73d2e86ff3d840cdb640453cb2b648ec83
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "aa123c0cb2bbb2abb32c72ed627ae2ddf3978f2deac50e9bb13793a7e79d42af"
+INPUT_HASH = "521da1729e4e2d657c57b4acd7b10b73d2e86ff3d840cdb640453cb2b648ec83"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

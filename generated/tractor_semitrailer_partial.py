@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a60d6d11a8d7630fc6a6682b2f5ddaea18db9b04f02648e43391aac181017d5e
+# vbi-generated: sha256=b8027b1f95846cbc185559cc53ae22e5f51f59343b598458f5fb3cbc05bded72
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "a60d6d11a8d7630fc6a6682b2f5ddaea18db9b04f02648e43391aac181017d5e"
+INPUT_HASH = "b8027b1f95846cbc185559cc53ae22e5f51f59343b598458f5fb3cbc05bded72"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

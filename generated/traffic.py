@@ -1,4 +1,4 @@
-# vbi-generated: sha256=9134f0739c61d472d416c1fff87b5e402273d6e7056633b363b186cf56050901
+# vbi-generated: sha256=7aee8096ac9376fa1ab53fe2ca49f1b7e68de63b9177ba2522fcace067f11128
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with bridge_road.py.j2)
@@ -92,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "9134f0739c61d472d416c1fff87b5e402273d6e7056633b363b186cf56050901"
+INPUT_HASH = "7aee8096ac9376fa1ab53fe2ca49f1b7e68de63b9177ba2522fcace067f11128"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

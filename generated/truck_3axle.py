@@ -1,4 +1,4 @@
-# vbi-generated: sha256=557d8009a71872c4495103fa5ffa691c505aa6ee9f1e1c4694eff0f7b351b500
+# vbi-generated: sha256=dcbfdccf410247a5a5792ce1618da09fded3ba7d10f97aa0d57f37ba444218e3
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "557d8009a71872c4495103fa5ffa691c505aa6ee9f1e1c4694eff0f7b351b500"
+INPUT_HASH = "dcbfdccf410247a5a5792ce1618da09fded3ba7d10f97aa0d57f37ba444218e3"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3

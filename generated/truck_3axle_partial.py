@@ -1,4 +1,4 @@
-# vbi-generated: sha256=6b836506df7e2b2718d248d8fc311370584390b53408af74fef352142979673d
+# vbi-generated: sha256=6a2e867ebe6346bab4776373769e1b19d70855ab901cb8c8c8c0b3581f3ab1f6
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "6b836506df7e2b2718d248d8fc311370584390b53408af74fef352142979673d"
+INPUT_HASH = "6a2e867ebe6346bab4776373769e1b19d70855ab901cb8c8c8c0b3581f3ab1f6"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
