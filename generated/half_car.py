@@ -1,7 +1,7 @@
-# vbi-generated: sha256=f0396ec7aee3e1ba482f5c20d7ca4ac067808ebba2495fe2e598a02a52707069
+# vbi-generated: sha256=c613f9b985d1b103ea79b4bf464111ea032e8fdb82b2ea2c523fff3548a7a578
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the 6-DOF half car (body bounce and pitch, two seats, two unsprung masses) on a bridge given as modal data.
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "f0396ec7aee3e1ba482f5c20d7ca4ac067808ebba2495fe2e598a02a52707069"
+INPUT_HASH = "c613f9b985d1b103ea79b4bf464111ea032e8fdb82b2ea2c523fff3548a7a578"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

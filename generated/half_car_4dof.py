@@ -1,7 +1,7 @@
-# vbi-generated: sha256=a8e35097a80e7eb1c06a4f4a7607a0bae2ec5db4c0aa6f699ddc7525c8c68008
+# vbi-generated: sha256=bd1c1d705090cc585ea2517c3be126aae27f4afd0da84dac46d4cc903042867a
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the 4-DOF half car (body bounce and pitch, two axle masses) on a bridge given as modal data.
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "a8e35097a80e7eb1c06a4f4a7607a0bae2ec5db4c0aa6f699ddc7525c8c68008"
+INPUT_HASH = "bd1c1d705090cc585ea2517c3be126aae27f4afd0da84dac46d4cc903042867a"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

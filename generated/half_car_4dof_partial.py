@@ -1,7 +1,7 @@
-# vbi-generated: sha256=caea54cbd68236a90ec8912e6ff16915c526bcc1b86530205dfe67dcd80b5e3d
+# vbi-generated: sha256=10a4fea4fd5ee9d299254fcc42c9bbcfd2993b42d68975fe7664260128c3adc0
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = partial
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the 4-DOF half car (body bounce and pitch, two axle masses) on a bridge given as modal data.
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "caea54cbd68236a90ec8912e6ff16915c526bcc1b86530205dfe67dcd80b5e3d"
+INPUT_HASH = "10a4fea4fd5ee9d299254fcc42c9bbcfd2993b42d68975fe7664260128c3adc0"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=14bca85c69854abf577fa303818b58cfa4277735933dcb7bf4213cb65c38dfb1
+# vbi-generated: sha256=1f652f0a9bf4bacc10cebd6162bc0285b89b90b88134ac715a730ab2ed1864a7
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = partial
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the 6-DOF half car (body bounce and pitch, two seats, two unsprung masses) on a bridge given as modal data.
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "14bca85c69854abf577fa303818b58cfa4277735933dcb7bf4213cb65c38dfb1"
+INPUT_HASH = "1f652f0a9bf4bacc10cebd6162bc0285b89b90b88134ac715a730ab2ed1864a7"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

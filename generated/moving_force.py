@@ -1,7 +1,7 @@
-# vbi-generated: sha256=7f84b88eb5e0d7525263479b933d75dd9466acf5243e4321aafbb7fcbd1b4ead
+# vbi-generated: sha256=01e74c07ac25083a10328e2203c441354afd7380c4bcc5a39b32d1ebf09a2cbf
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the constant moving force on a bridge given as modal data.
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "7f84b88eb5e0d7525263479b933d75dd9466acf5243e4321aafbb7fcbd1b4ead"
+INPUT_HASH = "01e74c07ac25083a10328e2203c441354afd7380c4bcc5a39b32d1ebf09a2cbf"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=377af42f273f278e712e7c53dfc153c448c161f9e820d0779815e4c58614d4e4
+# vbi-generated: sha256=54af029137f1374e6e00c3927bf6bdc19318856fda4a4748fe22e003ccf1a352
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the constant moving mass (inertia coupled to the beam) on a bridge given as modal data.
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "377af42f273f278e712e7c53dfc153c448c161f9e820d0779815e4c58614d4e4"
+INPUT_HASH = "54af029137f1374e6e00c3927bf6bdc19318856fda4a4748fe22e003ccf1a352"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=bf70291942e1d640763ad7804ce12c3d71345b4af9342f52001d14d943a5dbf5
+# vbi-generated: sha256=c057ae1bafbc9ced82e36af657e78f19e93506dfc19b885a96b0faebecfaf5eb
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = partial
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the constant moving mass (inertia coupled to the beam) on a bridge given as modal data.
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "bf70291942e1d640763ad7804ce12c3d71345b4af9342f52001d14d943a5dbf5"
+INPUT_HASH = "c057ae1bafbc9ced82e36af657e78f19e93506dfc19b885a96b0faebecfaf5eb"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=7c85602918917acf2e2cd647527b0f83820477533b8a539eac47bf7da1d12c3c
+# vbi-generated: sha256=d31af9bf7152ef485e325272bb6c5cb3764657266d4b4f369daa65f02e5c595c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the quarter car (2 DOF: body and axle) on a bridge given as modal data.
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "7c85602918917acf2e2cd647527b0f83820477533b8a539eac47bf7da1d12c3c"
+INPUT_HASH = "d31af9bf7152ef485e325272bb6c5cb3764657266d4b4f369daa65f02e5c595c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=5903923faa5af51ecff7f03aaef10ce11e7bbdc21258ea87944d43f7544b0c53
+# vbi-generated: sha256=1a96f4d665bee6c28afed48d59d178c6f926e559801a8b99e78d8d32d88ae7ff
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = partial
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the quarter car (2 DOF: body and axle) on a bridge given as modal data.
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "5903923faa5af51ecff7f03aaef10ce11e7bbdc21258ea87944d43f7544b0c53"
+INPUT_HASH = "1a96f4d665bee6c28afed48d59d178c6f926e559801a8b99e78d8d32d88ae7ff"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

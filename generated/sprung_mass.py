@@ -1,7 +1,7 @@
-# vbi-generated: sha256=3a307a70e659ec2c7712b4d3878c85a5f01718aa309abdb4790dffba2b93908a
+# vbi-generated: sha256=db820eb165b735bd92eef97038c904158cb305d3ddd7d96ea8cdfeb44432db82
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the sprung mass (1 DOF: mass on a spring and dashpot) on a bridge given as modal data.
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "3a307a70e659ec2c7712b4d3878c85a5f01718aa309abdb4790dffba2b93908a"
+INPUT_HASH = "db820eb165b735bd92eef97038c904158cb305d3ddd7d96ea8cdfeb44432db82"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

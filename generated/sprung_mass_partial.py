@@ -1,7 +1,7 @@
-# vbi-generated: sha256=d1ef0ceab852a58bdf82a44ac78daad61d074006023bdc299611698f01f05e4d
+# vbi-generated: sha256=2f9a0a51e023d49368001d43a98021f98c691e9346a53669ba4c34f9d4b1a875
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = partial
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the sprung mass (1 DOF: mass on a spring and dashpot) on a bridge given as modal data.
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "d1ef0ceab852a58bdf82a44ac78daad61d074006023bdc299611698f01f05e4d"
+INPUT_HASH = "2f9a0a51e023d49368001d43a98021f98c691e9346a53669ba4c34f9d4b1a875"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

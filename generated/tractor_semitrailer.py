@@ -1,7 +1,7 @@
-# vbi-generated: sha256=521da1729e4e2d657c57b4acd7b10b73d2e86ff3d840cdb640453cb2b648ec83
+# vbi-generated: sha256=9c601c1f03b10565b2dabf2d91ee490d097a4a32b35efdf454ee74d9bbbe93fe
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the 5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF) on a bridge given as modal data.
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "521da1729e4e2d657c57b4acd7b10b73d2e86ff3d840cdb640453cb2b648ec83"
+INPUT_HASH = "9c601c1f03b10565b2dabf2d91ee490d097a4a32b35efdf454ee74d9bbbe93fe"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

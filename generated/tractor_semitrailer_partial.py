@@ -1,7 +1,7 @@
-# vbi-generated: sha256=b8027b1f95846cbc185559cc53ae22e5f51f59343b598458f5fb3cbc05bded72
+# vbi-generated: sha256=45bc8d351c7b2f3be16def88f4d18aa31d98ae196a11b97352f405ec406f3234
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = partial
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the 5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF) on a bridge given as modal data.
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "b8027b1f95846cbc185559cc53ae22e5f51f59343b598458f5fb3cbc05bded72"
+INPUT_HASH = "45bc8d351c7b2f3be16def88f4d18aa31d98ae196a11b97352f405ec406f3234"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=7aee8096ac9376fa1ab53fe2ca49f1b7e68de63b9177ba2522fcace067f11128
+# vbi-generated: sha256=54a4aadac6307d32b261963f37a1ed2b8e94bb8a621f1c1b92a14479aa4e40ec
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
-#   template: derivation/templates/traffic.py.j2 (with bridge_road.py.j2)
+#   template: derivation/templates/traffic.py.j2 (with fastmath.py.j2, trig.py.j2, bridge_road.py.j2)
 #   SymPy 1.14.0; sha256 above covers every model, the engine, the templates.
 """Numba kernels for traffic: several vehicles of any library models on one bridge at once.
 
@@ -92,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "7aee8096ac9376fa1ab53fe2ca49f1b7e68de63b9177ba2522fcace067f11128"
+INPUT_HASH = "54a4aadac6307d32b261963f37a1ed2b8e94bb8a621f1c1b92a14479aa4e40ec"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=dcbfdccf410247a5a5792ce1618da09fded3ba7d10f97aa0d57f37ba444218e3
+# vbi-generated: sha256=cd720432a8ca7b4bf7b92fbdf98b669f2c6e9b9a96b09c835c9460c9fa7de954
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = total
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the rigid 3-axle truck (body bounce and pitch, three axle masses) on a bridge given as modal data.
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "dcbfdccf410247a5a5792ce1618da09fded3ba7d10f97aa0d57f37ba444218e3"
+INPUT_HASH = "cd720432a8ca7b4bf7b92fbdf98b669f2c6e9b9a96b09c835c9460c9fa7de954"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3

@@ -1,7 +1,7 @@
-# vbi-generated: sha256=6a2e867ebe6346bab4776373769e1b19d70855ab901cb8c8c8c0b3581f3ab1f6
+# vbi-generated: sha256=0cd4cb96581a4bb46024bb22032316afe02447558eb2ef5d44528ae91dfca627
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
-#   template: derivation/templates/kernel.py.j2
+#   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
 #   option:   surface_velocity = partial
 #   SymPy 1.14.0; sha256 above covers the model, the engine, the templates, the options.
 """Numba kernels for the rigid 3-axle truck (body bounce and pitch, three axle masses) on a bridge given as modal data.
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "6a2e867ebe6346bab4776373769e1b19d70855ab901cb8c8c8c0b3581f3ab1f6"
+INPUT_HASH = "0cd4cb96581a4bb46024bb22032316afe02447558eb2ef5d44528ae91dfca627"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3

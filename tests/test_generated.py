@@ -30,6 +30,28 @@ def test_header_names_model_sympy_and_current_input_hash(stem, model, option):
     assert head.startswith(f"# vbi-generated: sha256={digest}"), "stale: run `make generate`"
     assert "DO NOT EDIT" in head and f"models/{model.name}.py" in head
     assert f"surface_velocity = {option}" in head and "SymPy 1.14.0" in head
+    assert all(name in head for name in _templates_of("kernel.py.j2"))
+
+
+def _templates_of(template: str) -> list[str]:
+    """The template and every template it includes or imports, at any depth."""
+    import re
+
+    from vbi.derivation.provenance import TEMPLATES
+
+    found, queue = [], [template]
+    while queue:
+        name = queue.pop(0)
+        if name not in found:
+            found.append(name)
+            text = (TEMPLATES / name).read_text()
+            queue += re.findall(r'{%\s*(?:include|from|import)\s+"([^"]+)"', text)
+    return found
+
+
+def test_traffic_header_names_its_templates():
+    head = "\n".join((GENERATED / "traffic.py").read_text().splitlines()[:5])
+    assert all(name in head for name in _templates_of("traffic.py.j2")), head
 
 
 @pytest.mark.parametrize("stem", [v[0] for v in VARIANTS])
