@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c613f9b985d1b103ea79b4bf464111ea032e8fdb82b2ea2c523fff3548a7a578
+# vbi-generated: sha256=e14f14a86682fb4b61538f27ec3dcf76737479ff4dbbb90e6987ab91e043a784
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "c613f9b985d1b103ea79b4bf464111ea032e8fdb82b2ea2c523fff3548a7a578"
+INPUT_HASH = "e14f14a86682fb4b61538f27ec3dcf76737479ff4dbbb90e6987ab91e043a784"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -595,6 +595,16 @@ def _table_shapes(x, bridge, phi, dphi, k):
                       + d11 * bridge[b1 + j])
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _shapes(x, bridge, phi, dphi, k):
+    """shape_at into row k of phi and dphi, inlined where it is called at every step (the
+    metrics' static deflection: a call of shape_at there cost 0.4 ms of a 2.5 ms case)."""
+    if bridge[2] == 0.0:
+        _sine_shapes(x, bridge, phi, dphi, k)
+    else:
+        _table_shapes(x, bridge, phi, dphi, k)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, bridge, phi, dphi):
     """phi_j(x) and phi_j'(x), j = 1..len(phi), from the bridge array.
@@ -607,11 +617,7 @@ def shape_at(x, bridge, phi, dphi):
     convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    rows, slopes = phi.reshape((1, n)), dphi.reshape((1, n))
-    if bridge[2] == 0.0:
-        _sine_shapes(x, bridge, rows, slopes, 0)
-    else:
-        _table_shapes(x, bridge, rows, slopes, 0)
+    _shapes(x, bridge, phi.reshape((1, n)), dphi.reshape((1, n)), 0)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -2109,7 +2115,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):
@@ -2256,7 +2262,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):

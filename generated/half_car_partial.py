@@ -1,4 +1,4 @@
-# vbi-generated: sha256=1f652f0a9bf4bacc10cebd6162bc0285b89b90b88134ac715a730ab2ed1864a7
+# vbi-generated: sha256=d396a3f1d80617643c719e4de2c8a679d1e925e534b3c0f5cdc4d8b2ed75a4fd
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "1f652f0a9bf4bacc10cebd6162bc0285b89b90b88134ac715a730ab2ed1864a7"
+INPUT_HASH = "d396a3f1d80617643c719e4de2c8a679d1e925e534b3c0f5cdc4d8b2ed75a4fd"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -595,6 +595,16 @@ def _table_shapes(x, bridge, phi, dphi, k):
                       + d11 * bridge[b1 + j])
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _shapes(x, bridge, phi, dphi, k):
+    """shape_at into row k of phi and dphi, inlined where it is called at every step (the
+    metrics' static deflection: a call of shape_at there cost 0.4 ms of a 2.5 ms case)."""
+    if bridge[2] == 0.0:
+        _sine_shapes(x, bridge, phi, dphi, k)
+    else:
+        _table_shapes(x, bridge, phi, dphi, k)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, bridge, phi, dphi):
     """phi_j(x) and phi_j'(x), j = 1..len(phi), from the bridge array.
@@ -607,11 +617,7 @@ def shape_at(x, bridge, phi, dphi):
     convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    rows, slopes = phi.reshape((1, n)), dphi.reshape((1, n))
-    if bridge[2] == 0.0:
-        _sine_shapes(x, bridge, rows, slopes, 0)
-    else:
-        _table_shapes(x, bridge, rows, slopes, 0)
+    _shapes(x, bridge, phi.reshape((1, n)), dphi.reshape((1, n)), 0)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -2051,7 +2057,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):
@@ -2198,7 +2204,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):

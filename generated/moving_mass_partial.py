@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c057ae1bafbc9ced82e36af657e78f19e93506dfc19b885a96b0faebecfaf5eb
+# vbi-generated: sha256=790270e1715a891f23f46f520a409b1a5d81b0536dc6d19e15808f3d7ba3df5e
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "c057ae1bafbc9ced82e36af657e78f19e93506dfc19b885a96b0faebecfaf5eb"
+INPUT_HASH = "790270e1715a891f23f46f520a409b1a5d81b0536dc6d19e15808f3d7ba3df5e"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -325,6 +325,16 @@ def _table_shapes(x, bridge, phi, dphi, k):
                       + d11 * bridge[b1 + j])
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _shapes(x, bridge, phi, dphi, k):
+    """shape_at into row k of phi and dphi, inlined where it is called at every step (the
+    metrics' static deflection: a call of shape_at there cost 0.4 ms of a 2.5 ms case)."""
+    if bridge[2] == 0.0:
+        _sine_shapes(x, bridge, phi, dphi, k)
+    else:
+        _table_shapes(x, bridge, phi, dphi, k)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, bridge, phi, dphi):
     """phi_j(x) and phi_j'(x), j = 1..len(phi), from the bridge array.
@@ -337,11 +347,7 @@ def shape_at(x, bridge, phi, dphi):
     convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    rows, slopes = phi.reshape((1, n)), dphi.reshape((1, n))
-    if bridge[2] == 0.0:
-        _sine_shapes(x, bridge, rows, slopes, 0)
-    else:
-        _table_shapes(x, bridge, rows, slopes, 0)
+    _shapes(x, bridge, phi.reshape((1, n)), dphi.reshape((1, n)), 0)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -962,7 +968,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):

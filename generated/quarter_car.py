@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d31af9bf7152ef485e325272bb6c5cb3764657266d4b4f369daa65f02e5c595c
+# vbi-generated: sha256=d0f1767d1406e08e1b7201fbf2352fa9a17daee00ce52470c38da1c028786ebf
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "d31af9bf7152ef485e325272bb6c5cb3764657266d4b4f369daa65f02e5c595c"
+INPUT_HASH = "d0f1767d1406e08e1b7201fbf2352fa9a17daee00ce52470c38da1c028786ebf"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -392,6 +392,16 @@ def _table_shapes(x, bridge, phi, dphi, k):
                       + d11 * bridge[b1 + j])
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _shapes(x, bridge, phi, dphi, k):
+    """shape_at into row k of phi and dphi, inlined where it is called at every step (the
+    metrics' static deflection: a call of shape_at there cost 0.4 ms of a 2.5 ms case)."""
+    if bridge[2] == 0.0:
+        _sine_shapes(x, bridge, phi, dphi, k)
+    else:
+        _table_shapes(x, bridge, phi, dphi, k)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, bridge, phi, dphi):
     """phi_j(x) and phi_j'(x), j = 1..len(phi), from the bridge array.
@@ -404,11 +414,7 @@ def shape_at(x, bridge, phi, dphi):
     convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    rows, slopes = phi.reshape((1, n)), dphi.reshape((1, n))
-    if bridge[2] == 0.0:
-        _sine_shapes(x, bridge, rows, slopes, 0)
-    else:
-        _table_shapes(x, bridge, rows, slopes, 0)
+    _shapes(x, bridge, phi.reshape((1, n)), dphi.reshape((1, n)), 0)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -1608,7 +1614,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):
@@ -1755,7 +1761,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):

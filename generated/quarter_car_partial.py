@@ -1,4 +1,4 @@
-# vbi-generated: sha256=1a96f4d665bee6c28afed48d59d178c6f926e559801a8b99e78d8d32d88ae7ff
+# vbi-generated: sha256=d9cab30d0cbd5119930617e966a90e24816e0706ca87204c8c018712ccd60837
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "1a96f4d665bee6c28afed48d59d178c6f926e559801a8b99e78d8d32d88ae7ff"
+INPUT_HASH = "d9cab30d0cbd5119930617e966a90e24816e0706ca87204c8c018712ccd60837"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -392,6 +392,16 @@ def _table_shapes(x, bridge, phi, dphi, k):
                       + d11 * bridge[b1 + j])
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _shapes(x, bridge, phi, dphi, k):
+    """shape_at into row k of phi and dphi, inlined where it is called at every step (the
+    metrics' static deflection: a call of shape_at there cost 0.4 ms of a 2.5 ms case)."""
+    if bridge[2] == 0.0:
+        _sine_shapes(x, bridge, phi, dphi, k)
+    else:
+        _table_shapes(x, bridge, phi, dphi, k)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, bridge, phi, dphi):
     """phi_j(x) and phi_j'(x), j = 1..len(phi), from the bridge array.
@@ -404,11 +414,7 @@ def shape_at(x, bridge, phi, dphi):
     convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    rows, slopes = phi.reshape((1, n)), dphi.reshape((1, n))
-    if bridge[2] == 0.0:
-        _sine_shapes(x, bridge, rows, slopes, 0)
-    else:
-        _table_shapes(x, bridge, rows, slopes, 0)
+    _shapes(x, bridge, phi.reshape((1, n)), dphi.reshape((1, n)), 0)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -1579,7 +1585,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):
@@ -1726,7 +1732,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):

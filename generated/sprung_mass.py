@@ -1,4 +1,4 @@
-# vbi-generated: sha256=db820eb165b735bd92eef97038c904158cb305d3ddd7d96ea8cdfeb44432db82
+# vbi-generated: sha256=a6e260dec6c82b9574e2b09be98895558519d301acc47375ae375a80d083e8b8
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "db820eb165b735bd92eef97038c904158cb305d3ddd7d96ea8cdfeb44432db82"
+INPUT_HASH = "a6e260dec6c82b9574e2b09be98895558519d301acc47375ae375a80d083e8b8"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -361,6 +361,16 @@ def _table_shapes(x, bridge, phi, dphi, k):
                       + d11 * bridge[b1 + j])
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _shapes(x, bridge, phi, dphi, k):
+    """shape_at into row k of phi and dphi, inlined where it is called at every step (the
+    metrics' static deflection: a call of shape_at there cost 0.4 ms of a 2.5 ms case)."""
+    if bridge[2] == 0.0:
+        _sine_shapes(x, bridge, phi, dphi, k)
+    else:
+        _table_shapes(x, bridge, phi, dphi, k)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, bridge, phi, dphi):
     """phi_j(x) and phi_j'(x), j = 1..len(phi), from the bridge array.
@@ -373,11 +383,7 @@ def shape_at(x, bridge, phi, dphi):
     convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    rows, slopes = phi.reshape((1, n)), dphi.reshape((1, n))
-    if bridge[2] == 0.0:
-        _sine_shapes(x, bridge, rows, slopes, 0)
-    else:
-        _table_shapes(x, bridge, rows, slopes, 0)
+    _shapes(x, bridge, phi.reshape((1, n)), dphi.reshape((1, n)), 0)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -1545,7 +1551,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):
@@ -1692,7 +1698,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):

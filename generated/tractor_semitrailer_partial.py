@@ -1,4 +1,4 @@
-# vbi-generated: sha256=45bc8d351c7b2f3be16def88f4d18aa31d98ae196a11b97352f405ec406f3234
+# vbi-generated: sha256=7ae0b373cb0e5a4539b8728dd92c580aea0221418fd94b1bc91f25a0a6625a5c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "45bc8d351c7b2f3be16def88f4d18aa31d98ae196a11b97352f405ec406f3234"
+INPUT_HASH = "7ae0b373cb0e5a4539b8728dd92c580aea0221418fd94b1bc91f25a0a6625a5c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -1350,6 +1350,16 @@ def _table_shapes(x, bridge, phi, dphi, k):
                       + d11 * bridge[b1 + j])
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _shapes(x, bridge, phi, dphi, k):
+    """shape_at into row k of phi and dphi, inlined where it is called at every step (the
+    metrics' static deflection: a call of shape_at there cost 0.4 ms of a 2.5 ms case)."""
+    if bridge[2] == 0.0:
+        _sine_shapes(x, bridge, phi, dphi, k)
+    else:
+        _table_shapes(x, bridge, phi, dphi, k)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def shape_at(x, bridge, phi, dphi):
     """phi_j(x) and phi_j'(x), j = 1..len(phi), from the bridge array.
@@ -1362,11 +1372,7 @@ def shape_at(x, bridge, phi, dphi):
     convective term c_t Lambda_k u' dy/dx of eq. (10).
     """
     n = phi.shape[0]
-    rows, slopes = phi.reshape((1, n)), dphi.reshape((1, n))
-    if bridge[2] == 0.0:
-        _sine_shapes(x, bridge, rows, slopes, 0)
-    else:
-        _table_shapes(x, bridge, rows, slopes, 0)
+    _shapes(x, bridge, phi.reshape((1, n)), dphi.reshape((1, n)), 0)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -3234,7 +3240,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):
@@ -3381,7 +3387,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 if 0.0 < xi < bridge[0]:
                     on[n_on] = k
                     n_on += 1
-                    shape_at(xi, bridge, phi[k], dphi[k])
+                    _shapes(xi, bridge, phi, dphi, k)
             if n_on == 0:
                 continue
             for j in range(n_modes):
