@@ -26,7 +26,7 @@ in crossings per second, best (and median) of interleaved repeats, all in this r
    (target <= 1.5), the smaller sweep on 1 core over 2 cores (CPU affinity set before
    numba starts; target >= 1.8), the sweep process's peak RSS at both sizes (flat), and
    the million crossings extrapolated: the fixed cost plus 1e6 times the slope (target
-   < 10 min).
+   < 10 min); and the same study with independent roads (a road per case) as information.
 """
 
 from __future__ import annotations
@@ -106,13 +106,17 @@ SWEEP_ON = ("import os, sys; os.sched_setaffinity(0, {int(c) for c in sys.argv[1
             "from vbi.cli import main; sys.exit(main(sys.argv[2:]))")
 
 
-def scaled_study(folder: Path, realisations: int) -> Path:
-    """examples/million.toml with `realisations` road realisations per configuration."""
+def scaled_study(folder: Path, realisations: int, common: bool = True) -> Path:
+    """examples/million.toml with `realisations` road realisations per configuration; with
+    common=False its roads independent (common_roads = false: a road per case)."""
     text = MILLION.read_text()
     text, count = re.subn(r"(?m)^road\.realisations = \d+", f"road.realisations = {realisations}",
                           text)
     assert count == 1, "examples/million.toml has no road.realisations line"
-    path = folder / f"million_{realisations}.toml"
+    if not common:
+        text, count = re.subn(r"(?m)^common_roads = true", "common_roads = false", text)
+        assert count == 1, "examples/million.toml has no common_roads = true line"
+    path = folder / f"million_{realisations}{'' if common else '_independent'}.toml"
     path.write_text(text)
     return path
 
@@ -130,12 +134,17 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
     with tempfile.TemporaryDirectory(prefix="vbi-bench-sweep-") as folder:
         folder = Path(folder)
         paths = {k: scaled_study(folder, r) for k, r in sizes.items()}
+        paths.update({f"independent {k}": scaled_study(folder, r, common=False)
+                      for k, r in sizes.items()})
 
         def command(name, cpus):
             return [sys.executable, "-c", SWEEP_ON, cpus, "sweep", str(paths[name]), "--out",
-                    str(folder / f"{name}_{cpus}.parquet"), "--force", "--quiet"]
+                    str(folder / f"{name.replace(' ', '_')}_{cpus}.parquet"), "--force",
+                    "--quiet"]
 
-        commands = {"small 2": command("small", all_cpus), "large 2": command("large", all_cpus)}
+        commands = {"small 2": command("small", all_cpus), "large 2": command("large", all_cpus),
+                    "independent small 2": command("independent small", all_cpus),
+                    "independent large 2": command("independent large", all_cpus)}
         if cores >= 2:
             commands["small 1"] = command("small", "0")
         t, last = timing.processes(commands, rounds=args.command_rounds, cwd=folder)
@@ -162,8 +171,14 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
     row("  peak RSS of the sweep process, small / large study [MiB] (flat: no growth)",
         f"{rss['small 2']:.0f} / {rss['large 2']:.0f}")
     million = start_up + per_case * 1e6
-    row("examples/million.toml (1e6 crossings), extrapolated, 2 cores [min]",
+    row("examples/million.toml (1e6 crossings, common roads), extrapolated, 2 cores [min]",
         f"{million / 60:.1f}", "< 10", million < 600)
+    per_case_independent = ((wall["independent large 2"] - wall["independent small 2"])
+                            / (n["large"] - n["small"]))
+    start_independent = wall["independent small 2"] - per_case_independent * n["small"]
+    row("  the same with independent roads (common_roads = false): per case [ms]; 1e6 [min]",
+        f"{per_case_independent * 1e3:.2f}; "
+        f"{(start_independent + per_case_independent * 1e6) / 60:.1f}")
 
 
 def main() -> int:

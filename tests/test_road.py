@@ -312,6 +312,65 @@ def test_filter_of_the_crossing_road_is_the_moving_average_of_the_direct_sum():
     assert filtered_rms < rms_of(h)[0]  # sanity: the filter removes power
 
 
+# --- tables shared by common roads -----------------------------------------------------
+
+def road_section(**fields):
+    """The [road] section of the default scenario with these fields ("class" for class)."""
+    return Scenario().replace(**{f"road.{k}": v for k, v in fields.items()}).road
+
+
+@pytest.mark.parametrize("contact_length", [0.0, 0.24])
+def test_shared_tables_of_the_classes_are_the_tables_computed_anew(monkeypatch,
+                                                                    contact_length):
+    # one realisation (seed) on classes A-E, in mixed order, then the same class again and a
+    # G_d(n0) 3 times class C's: every table equals road_table of its own harmonics bit for
+    # bit; one FFT table is made for the classes (4^k times each other's G_d(n0): 2^k the
+    # table), a new one for the G_d that is no power of 4 away, and none for a repeat
+    road.clear_kept_tables()
+    made = []
+    original = road.road_table
+    monkeypatch.setattr(road, "road_table", lambda *a, **k: made.append(1) or original(*a, **k))
+    def realisation(**fields):
+        return road_section(seed=11, contact_length=contact_length, **fields)
+
+    sections = [realisation(**{"class": c}) for c in "CAEBDC"] + [realisation(G_d=3 * 256.0)]
+    for section in sections:
+        surface = road.from_config(section)
+        shared = road.shared_table(section, surface, -2.987, 102.987, margin=1.0)
+        anew = original(surface, -2.987, 102.987, contact_length, margin=1.0)
+        assert shared.dtype == anew.dtype and np.array_equal(shared, anew)
+    assert len(made) == 2
+    # the caller's copy: changing it leaves the kept table as it was
+    d = realisation(**{"class": "D"})
+    surface = road.from_config(d)
+    first = road.shared_table(d, surface, -2.987, 102.987, margin=1.0)
+    first[2:] = 0.0
+    again = road.shared_table(d, surface, -2.987, 102.987, margin=1.0)
+    assert np.array_equal(again, original(surface, -2.987, 102.987, contact_length,
+                                          margin=1.0))
+
+
+def test_tables_are_not_shared_across_seeds_or_spans():
+    road.clear_kept_tables()
+    for section, span in [(road_section(seed=1), (0.0, 50.0)), (road_section(seed=2), (0.0, 50.0)),
+                          (road_section(seed=1), (0.0, 60.0))]:
+        surface = road.from_config(section)
+        assert np.array_equal(road.shared_table(section, surface, *span),
+                              road.road_table(surface, *span))
+
+
+def test_crossings_of_a_common_road_on_two_classes_keep_their_own_tables():
+    # what a study on common roads does: the class B crossing after the class A one of the
+    # same seed gets twice its table, and Crossing.with_road_seed its own seed's
+    road.clear_kept_tables()
+    a = Crossing(Scenario().replace(**{"road.class": "A", "road.seed": 5}))
+    b = Crossing(Scenario().replace(**{"road.class": "B", "road.seed": 5}))
+    assert np.array_equal(b.road[2:], 2.0 * a.road[2:]) and np.array_equal(b.road[:2], a.road[:2])
+    other = b.with_road_seed(Scenario().replace(**{"road.class": "B", "road.seed": 6}))
+    fresh = road.road_table(other.harmonics, *b.road_span, margin=1.0)
+    assert np.array_equal(other.road, fresh) and not np.array_equal(other.road, b.road)
+
+
 # --- measured profiles ---------------------------------------------------------------------
 
 def write_csv(path, x, z, header="x [m],elevation [m]"):

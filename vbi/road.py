@@ -828,6 +828,63 @@ def road_table(surface, x_start: float, x_end: float, contact_length: float = 0.
     return _table(lo, h, *moving_average(raw, contact_length, lo + h * np.arange(points)))
 
 
+#: road tables kept for reuse (most recent last), ISO 8608 roads only: a study with
+#: common roads (`[study] common_roads`) gives realisation r the same phases in every
+#: configuration, so its cases share one table per realisation (see `shared_table`)
+ROAD_TABLES_KEPT = 8
+_TABLES: dict = {}
+_TABLES_LOCK = threading.Lock()
+
+
+def shared_table(road, surface, x_start: float, x_end: float, margin: float = 0.0):
+    """road_table(surface, x_start, x_end, road.contact_length, margin) of the surface
+    from_config(road) of a `params.Road` section.
+
+    ISO 8608 harmonics share a table with an earlier one of the same phases (seed), band,
+    N, waviness, amplitude convention, contact length and span: equal G_d(n0) (a study's
+    other configurations on common roads), the same table; G_d(n0) 4^k times the earlier
+    one's (the classes: CLASS_GD), that table times 2^k. Bit for bit the table computed
+    anew: the amplitudes are then exactly 2^k times the earlier ones (checked here), every
+    step from them to the table (complex products, FFT, sums, the moving average) is
+    linear in them, and a scaling by a power of 2 is exact in binary floating point
+    (tests/test_road.py compares the classes A to E with their tables computed anew).
+    The last ROAD_TABLES_KEPT tables are kept; the caller gets its own copy."""
+    G_d0 = design_G_d(road) if not (road.profile_csv or road.harmonics_csv) else None
+    if G_d0 is None or not np.any(surface.amplitude):
+        return road_table(surface, x_start, x_end, road.contact_length, margin)
+    key = (road.seed, road.n_min, road.n_max, road.N, road.waviness, road.amplitude,
+           road.contact_length, float(x_start), float(x_end), float(margin))
+    with _TABLES_LOCK:
+        kept = _TABLES.get(key)
+    if kept is not None:
+        scale = _power_of_two_scale(G_d0, kept[0])
+        if scale is not None and np.array_equal(surface.amplitude, kept[1] * scale):
+            table = kept[2].copy()
+            table[2:] *= scale  # heights and slopes; not x0 and h
+            return table
+    table = road_table(surface, x_start, x_end, road.contact_length, margin)
+    with _TABLES_LOCK:
+        _TABLES.pop(key, None)
+        _TABLES[key] = (G_d0, surface.amplitude, table.copy())
+        while len(_TABLES) > ROAD_TABLES_KEPT:
+            del _TABLES[next(iter(_TABLES))]
+    return table
+
+
+def _power_of_two_scale(G_d0: float, G_kept: float) -> float | None:
+    """2^k when G_d0 = 4^k G_kept exactly (integer k), else None."""
+    if not (G_d0 > 0 and G_kept > 0):
+        return None
+    k = round(math.log(G_d0 / G_kept, 4.0))
+    return 2.0 ** k if G_d0 == G_kept * 4.0 ** k else None
+
+
+def clear_kept_tables() -> None:
+    """Forget the kept road tables (`shared_table`)."""
+    with _TABLES_LOCK:
+        _TABLES.clear()
+
+
 def _profile_table(profile, x_start, x_end, contact_length, margin):
     half = contact_length / 2
     need_lo, need_hi = x_start - half, x_end + half
