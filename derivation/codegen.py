@@ -200,7 +200,7 @@ def kernel_context(derived: Derived) -> dict:
     # a mass riding on the surface: contact_load_k = load_k(A = 0) - sum_l M_kl A_l, with
     # A_l = sum_j phi_j(xi_l) q_j'' the beam's acceleration under contact l
     masses = [[-sp.diff(f, A) for A in contact_accelerations] for f in loads]
-    loads = [group_terms(f.subs({A: 0 for A in contact_accelerations}), variables)
+    loads = [group_terms(f.xreplace({A: sp.S.Zero for A in contact_accelerations}), variables)
              for f in loads]
     if any(m.free_symbols & (loop_symbols | set(contact_accelerations)) for row in masses
            for m in row) or any(f.free_symbols & set(contact_accelerations) for f in moments):

@@ -129,8 +129,8 @@ class Derived:
         change of x'' it makes). placeholders: a dict that receives {symbol: entry} of
         M^-1 where M is not diagonal, the symbols standing for the entries in x'' (for
         group_terms' `given`: the entries are not expanded into the residuals)."""
-        zero = {s: 0 for s in self.accelerations}
-        rest = sp.Matrix([e.subs(zero) for e in (residuals or self.residuals)])
+        zero = {s: sp.S.Zero for s in self.accelerations}
+        rest = sp.Matrix([e.xreplace(zero) for e in (residuals or self.residuals)])
         nv = self.n_vehicle
         M = self.mass
         if M[:nv, :nv].is_diagonal():

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e14f14a86682fb4b61538f27ec3dcf76737479ff4dbbb90e6987ab91e043a784
+# vbi-generated: sha256=e7271969dacaaa7430b97d19093ef8ff6f8f316debae1d4f63274ca5491d59e2
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "e14f14a86682fb4b61538f27ec3dcf76737479ff4dbbb90e6987ab91e043a784"
+INPUT_HASH = "e7271969dacaaa7430b97d19093ef8ff6f8f316debae1d4f63274ca5491d59e2"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

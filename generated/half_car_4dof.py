@@ -1,4 +1,4 @@
-# vbi-generated: sha256=26ae7d19348ed9bb2b493a7b18d6c8abf55a8b51afeb69ae2b96ea3b8ff7ec54
+# vbi-generated: sha256=142530ccf2d899721b92f4bb5512b9cc0cc5ac28f1f5e0b4d9c5a114a8e0a99b
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "26ae7d19348ed9bb2b493a7b18d6c8abf55a8b51afeb69ae2b96ea3b8ff7ec54"
+INPUT_HASH = "142530ccf2d899721b92f4bb5512b9cc0cc5ac28f1f5e0b4d9c5a114a8e0a99b"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

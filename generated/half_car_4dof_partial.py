@@ -1,4 +1,4 @@
-# vbi-generated: sha256=1033af4cd2fef32f4dfe5e44096ddf21e3b2a01742801b7650040dc547798feb
+# vbi-generated: sha256=3911ec4bce7c4f916e5762630e7ebac9618f12a3e0cb1cd50c6e5b26d372cf2b
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "1033af4cd2fef32f4dfe5e44096ddf21e3b2a01742801b7650040dc547798feb"
+INPUT_HASH = "3911ec4bce7c4f916e5762630e7ebac9618f12a3e0cb1cd50c6e5b26d372cf2b"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d396a3f1d80617643c719e4de2c8a679d1e925e534b3c0f5cdc4d8b2ed75a4fd
+# vbi-generated: sha256=580bd75e2faa2b61e1596b7c365eb129620a04379c889be9f8cb16da0568a306
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "d396a3f1d80617643c719e4de2c8a679d1e925e534b3c0f5cdc4d8b2ed75a4fd"
+INPUT_HASH = "580bd75e2faa2b61e1596b7c365eb129620a04379c889be9f8cb16da0568a306"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

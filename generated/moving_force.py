@@ -1,4 +1,4 @@
-# vbi-generated: sha256=74c70922c115494cf495776b00ee47b44a50ae2a568a56680ca3ff392746ae29
+# vbi-generated: sha256=58bd7eefabb09927cb24a2ea9e8cd554f35fc35aa41cb0a4a996bc7e3b30958d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "74c70922c115494cf495776b00ee47b44a50ae2a568a56680ca3ff392746ae29"
+INPUT_HASH = "58bd7eefabb09927cb24a2ea9e8cd554f35fc35aa41cb0a4a996bc7e3b30958d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

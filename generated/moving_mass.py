@@ -1,4 +1,4 @@
-# vbi-generated: sha256=fe8b52e0165c396021b75eaa1dffe8da336af7c6c573e0978b0e334b889c3254
+# vbi-generated: sha256=d365615ab86d15e05b6b434e466073c2beba78a21d3f8891d00ab39e8cbd0868
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "fe8b52e0165c396021b75eaa1dffe8da336af7c6c573e0978b0e334b889c3254"
+INPUT_HASH = "d365615ab86d15e05b6b434e466073c2beba78a21d3f8891d00ab39e8cbd0868"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=790270e1715a891f23f46f520a409b1a5d81b0536dc6d19e15808f3d7ba3df5e
+# vbi-generated: sha256=19807297542ea6edc87cedb2fccf9df903ac10d41505d3085774456047a32e3a
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "790270e1715a891f23f46f520a409b1a5d81b0536dc6d19e15808f3d7ba3df5e"
+INPUT_HASH = "19807297542ea6edc87cedb2fccf9df903ac10d41505d3085774456047a32e3a"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

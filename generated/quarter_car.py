@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d0f1767d1406e08e1b7201fbf2352fa9a17daee00ce52470c38da1c028786ebf
+# vbi-generated: sha256=5356b562b41c57bdaf835d0f8780257fc5922e4f52f895c219dc73385f5df8f9
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "d0f1767d1406e08e1b7201fbf2352fa9a17daee00ce52470c38da1c028786ebf"
+INPUT_HASH = "5356b562b41c57bdaf835d0f8780257fc5922e4f52f895c219dc73385f5df8f9"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

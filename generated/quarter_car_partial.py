@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d9cab30d0cbd5119930617e966a90e24816e0706ca87204c8c018712ccd60837
+# vbi-generated: sha256=87dc799285e5e7aa51f1e6236bb2ea3fea174339718238ea32331a2841667a81
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "d9cab30d0cbd5119930617e966a90e24816e0706ca87204c8c018712ccd60837"
+INPUT_HASH = "87dc799285e5e7aa51f1e6236bb2ea3fea174339718238ea32331a2841667a81"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a6e260dec6c82b9574e2b09be98895558519d301acc47375ae375a80d083e8b8
+# vbi-generated: sha256=a5aee9da305a28d9f34cdbeef129545d525464ccb82174dfd5c37b55198dbc6f
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "a6e260dec6c82b9574e2b09be98895558519d301acc47375ae375a80d083e8b8"
+INPUT_HASH = "a5aee9da305a28d9f34cdbeef129545d525464ccb82174dfd5c37b55198dbc6f"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

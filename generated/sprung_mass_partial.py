@@ -1,4 +1,4 @@
-# vbi-generated: sha256=62e4bf406fafa4782e769b7f81ff518b92180426db506333e9e939c98eae4b30
+# vbi-generated: sha256=09e50e64e486d48ab1cde4dba1946459c39772787a0d7b4b3cf942a5c313e215
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "62e4bf406fafa4782e769b7f81ff518b92180426db506333e9e939c98eae4b30"
+INPUT_HASH = "09e50e64e486d48ab1cde4dba1946459c39772787a0d7b4b3cf942a5c313e215"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f8adddb179fe3e10254759477665c9ef15511a2270d02975cc4e31ff130b8879
+# vbi-generated: sha256=03bccbd3fa6c3af218307f48b83712fe11db5947e7d57e9810ff4db85b8b83f6
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "f8adddb179fe3e10254759477665c9ef15511a2270d02975cc4e31ff130b8879"
+INPUT_HASH = "03bccbd3fa6c3af218307f48b83712fe11db5947e7d57e9810ff4db85b8b83f6"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

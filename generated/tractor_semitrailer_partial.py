@@ -1,4 +1,4 @@
-# vbi-generated: sha256=7ae0b373cb0e5a4539b8728dd92c580aea0221418fd94b1bc91f25a0a6625a5c
+# vbi-generated: sha256=3fd24dcc7b4d840e51e3550f3b9ed23fa96a65b42c9a68ea631482cbf426e3b3
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "7ae0b373cb0e5a4539b8728dd92c580aea0221418fd94b1bc91f25a0a6625a5c"
+INPUT_HASH = "3fd24dcc7b4d840e51e3550f3b9ed23fa96a65b42c9a68ea631482cbf426e3b3"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

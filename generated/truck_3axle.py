@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d0b3d1e31cd2d90105ec8b8dcfeae3d04294877263d67ced5cdaa351edcb4d4e
+# vbi-generated: sha256=6865edd1a973c3f3e50f430531ba7ce33072699b726c2ddd0284d83ebb61b5c8
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "d0b3d1e31cd2d90105ec8b8dcfeae3d04294877263d67ced5cdaa351edcb4d4e"
+INPUT_HASH = "6865edd1a973c3f3e50f430531ba7ce33072699b726c2ddd0284d83ebb61b5c8"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=07502168d8e47cd16b4bd7efd2c600308e41eed346fc28ef865ad49159d89607
+# vbi-generated: sha256=15bc0a53010ae454bf1991ecba8f59c90146c25c46214f91be9ae6d01b376f14
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "07502168d8e47cd16b4bd7efd2c600308e41eed346fc28ef865ad49159d89607"
+INPUT_HASH = "15bc0a53010ae454bf1991ecba8f59c90146c25c46214f91be9ae6d01b376f14"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
