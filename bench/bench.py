@@ -95,8 +95,8 @@ def last_line(text: str) -> str:
 def clear_caches():
     """Forget what vbi keeps in the process between crossings (the bridges built from a
     [bridge] section and their highest sine frequency, the stability verdicts, the ISO 8608
-    amplitudes, the road FFT's twiddle table, the road tables kept for common roads, a
-    model's parameter fields), so that a timed crossing pays what the first one of a
+    amplitudes and phases, the road FFT's twiddle table, the road tables kept for common
+    roads, a model's parameter fields), so that a timed crossing pays what the first one of a
     `vbi simulate` pays."""
     from vbi import params
     from vbi.bridge import config
@@ -107,6 +107,7 @@ def clear_caches():
     road_module._iso8608_amplitudes.cache_clear()
     road_module._kept_phases.cache_clear()
     road_module.clear_kept_tables()
+    road_module._random_phases.cache_clear()
     params._MODEL_FIELDS.clear()
 
 

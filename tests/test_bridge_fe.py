@@ -112,6 +112,20 @@ def test_dense_and_sparse_eigensolvers_give_the_same_modes(monkeypatch):
             assert np.abs(a - b).max() <= 1e-9 * np.abs(b).max()
 
 
+def test_dense_assembly_has_the_sparse_entries_bit_for_bit():
+    """The small models' dense K and M (BeamModel.stiffness/mass(dense=True), what eigh
+    solves) hold exactly the entries of the sparse assembly (COO summed into CSR), on a
+    two-span beam with a spring support, a damaged stretch and elements of two lengths."""
+    model = bridge(spans=[40.0, 60.0], supports=["pinned", "pinned", "fixed"], method="fe",
+                   springs=[dict(x=20.0, vertical=1e7, rotational=1e8)], modes=4,
+                   damage=[dict(x=70.0, extent=4.0, severity=0.3)]).model
+    assert np.unique(np.round(np.diff(model.nodes), 9)).size > 1
+    assert len({s.x for s in model.supports}) == 4  # the spring is a support point
+    for name in ("stiffness", "mass"):
+        sparse, dense = getattr(model, name)().toarray(), getattr(model, name)(dense=True)
+        assert dense.shape == sparse.shape and np.array_equal(dense, sparse)
+
+
 @pytest.mark.parametrize("supports, equation", [
     (["fixed", "fixed"], fixed_fixed),
     (["fixed", "free"], fixed_free),

@@ -350,6 +350,16 @@ def test_shared_tables_of_the_classes_are_the_tables_computed_anew(monkeypatch,
                                           margin=1.0))
 
 
+def test_power_of_two_scale_of_the_classes_and_of_extreme_ratios():
+    # the classes are 4^k apart exactly (scale 2^k); another ratio, or one beyond 4^16 (a
+    # road.G_d of 1e-300 after a class: the ratio overflows a float), shares nothing
+    scale = road._power_of_two_scale
+    gd = road.CLASS_GD
+    assert [scale(gd[c], gd["C"]) for c in "ABCDEFGH"] == [0.25, 0.5, 1, 2, 4, 8, 16, 32]
+    assert scale(3 * gd["C"], gd["C"]) is None and scale(gd["C"] * (1 + 2**-52), gd["C"]) is None
+    assert scale(1e-308, 1e6) is None and scale(1e6, 1e-308) is None and scale(0.0, 1.0) is None
+
+
 def test_tables_are_not_shared_across_seeds_or_spans():
     road.clear_kept_tables()
     for section, span in [(road_section(seed=1), (0.0, 50.0)), (road_section(seed=2), (0.0, 50.0)),
@@ -357,6 +367,23 @@ def test_tables_are_not_shared_across_seeds_or_spans():
         surface = road.from_config(section)
         assert np.array_equal(road.shared_table(section, surface, *span),
                               road.road_table(surface, *span))
+
+
+def test_kept_tables_stay_within_their_byte_budget(monkeypatch):
+    # the newest tables up to ROAD_TABLES_BYTES: one table's room keeps the last alone,
+    # and a table larger than the budget is not kept at all
+    road.clear_kept_tables()
+    section, span = road_section(seed=3), (0.0, 50.0)
+    size = road.road_table(road.from_config(section), *span).nbytes
+    monkeypatch.setattr(road, "ROAD_TABLES_BYTES", size)
+    for seed in (3, 4, 5):
+        section = road_section(seed=seed)
+        road.shared_table(section, road.from_config(section), *span)
+    assert [key[0] for key in road._TABLES] == [5]
+    monkeypatch.setattr(road, "ROAD_TABLES_BYTES", size - 1)
+    road.clear_kept_tables()
+    road.shared_table(section, road.from_config(section), *span)
+    assert not road._TABLES
 
 
 def test_crossings_of_a_common_road_on_two_classes_keep_their_own_tables():

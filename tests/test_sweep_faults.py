@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from vbi import study, sweep, sweep_cluster
+from vbi import road, study, sweep, sweep_cluster
 from vbi.cli import main
 from vbi.crossing import Crossing
 from vbi.errors import InputError
@@ -607,6 +607,9 @@ def test_memory_estimate_of_a_case_matches_what_its_crossing_allocates():
     sweep.prepare_chunk(s, 0, 1)  # warm caches (kernels, eigenvalues, weightings)
     tracemalloc.start()
     rows, crossings = sweep.prepare_chunk(s, 1, 1)
+    # less what vbi.road keeps for later cases (a few tables and phase draws, bounded)
+    road.clear_kept_tables()
+    road._random_phases.cache_clear()
     kept, _ = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     seen = set()

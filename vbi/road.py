@@ -199,7 +199,7 @@ def iso8608(G_d0: float, n_min=ISO_BAND[0], n_max=ISO_BAND[1], N=1000, waviness=
                          "waviness or a larger road.n_min")
     if not 0 <= seed <= SEED_MAX:
         raise InputError(f"road.seed: {seed!r} is not allowed; allowed: an integer 0 to 2^64 - 1")
-    phase = np.random.default_rng(seed).uniform(0.0, 2 * np.pi, N)
+    phase = _random_phases(int(seed), N) if N <= PHASES_KEPT_N else _draw_phases(seed, N)
     harmonics = Harmonics(n, A, phase)
     harmonics.__dict__["_evenly_spaced"] = even  # the same n: the same answer
     return harmonics
@@ -217,6 +217,24 @@ def _iso8608_amplitudes(G_d0, n_min, n_max, N, waviness, amplitude, n0):
     n.flags.writeable = False
     A.flags.writeable = False
     return n, A, Harmonics(n, A, A).evenly_spaced()
+
+
+#: phases of at most this many harmonics are kept (32 draws: 2.5 MB at most)
+PHASES_KEPT_N = 10_000
+
+
+def _draw_phases(seed: int, N: int) -> np.ndarray:
+    """N phases uniform in [0, 2 pi) from numpy's default generator seeded with `seed`."""
+    return np.random.default_rng(seed).uniform(0.0, 2 * np.pi, N)
+
+
+@functools.lru_cache(maxsize=32)
+def _random_phases(seed: int, N: int) -> np.ndarray:
+    """_draw_phases, read-only and kept: the cases of a realisation on common roads share
+    them."""
+    phase = _draw_phases(seed, N)
+    phase.flags.writeable = False
+    return phase
 
 
 def smooth() -> Harmonics:
@@ -828,10 +846,11 @@ def road_table(surface, x_start: float, x_end: float, contact_length: float = 0.
     return _table(lo, h, *moving_average(raw, contact_length, lo + h * np.arange(points)))
 
 
-#: road tables kept for reuse (most recent last), ISO 8608 roads only: a study with
-#: common roads (`[study] common_roads`) gives realisation r the same phases in every
-#: configuration, so its cases share one table per realisation (see `shared_table`)
-ROAD_TABLES_KEPT = 8
+#: bytes of road tables kept for reuse (the most recent first; a larger table is not
+#: kept), ISO 8608 roads only: a study with common roads (`[study] common_roads`) gives
+#: realisation r the same phases in every configuration, so its cases share one table
+#: per realisation (see `shared_table`); the paper's crossing's table is 160 kB
+ROAD_TABLES_BYTES = 4 * 1024**2
 _TABLES: dict = {}
 _TABLES_LOCK = threading.Lock()
 
@@ -848,7 +867,7 @@ def shared_table(road, surface, x_start: float, x_end: float, margin: float = 0.
     step from them to the table (complex products, FFT, sums, the moving average) is
     linear in them, and a scaling by a power of 2 is exact in binary floating point
     (tests/test_road.py compares the classes A to E with their tables computed anew).
-    The last ROAD_TABLES_KEPT tables are kept; the caller gets its own copy."""
+    The last tables, ROAD_TABLES_BYTES at most, are kept; the caller gets its own copy."""
     G_d0 = design_G_d(road) if not (road.profile_csv or road.harmonics_csv) else None
     if G_d0 is None or not np.any(surface.amplitude):
         return road_table(surface, x_start, x_end, road.contact_length, margin)
@@ -863,20 +882,22 @@ def shared_table(road, surface, x_start: float, x_end: float, margin: float = 0.
             table[2:] *= scale  # heights and slopes; not x0 and h
             return table
     table = road_table(surface, x_start, x_end, road.contact_length, margin)
-    with _TABLES_LOCK:
-        _TABLES.pop(key, None)
-        _TABLES[key] = (G_d0, surface.amplitude, table.copy())
-        while len(_TABLES) > ROAD_TABLES_KEPT:
-            del _TABLES[next(iter(_TABLES))]
+    if table.nbytes <= ROAD_TABLES_BYTES:
+        with _TABLES_LOCK:
+            _TABLES.pop(key, None)
+            _TABLES[key] = (G_d0, surface.amplitude, table.copy())
+            while sum(kept[2].nbytes for kept in _TABLES.values()) > ROAD_TABLES_BYTES:
+                del _TABLES[next(iter(_TABLES))]
     return table
 
 
 def _power_of_two_scale(G_d0: float, G_kept: float) -> float | None:
-    """2^k when G_d0 = 4^k G_kept exactly (integer k), else None."""
-    if not (G_d0 > 0 and G_kept > 0):
+    """2^k when G_d0 = 4^k G_kept exactly (an integer |k| <= 16: the classes A to H are 4^7
+    apart), else None."""
+    if not (0 < G_d0 < math.inf and 0 < G_kept < math.inf):
         return None
-    k = round(math.log(G_d0 / G_kept, 4.0))
-    return 2.0 ** k if G_d0 == G_kept * 4.0 ** k else None
+    k = round((math.log(G_d0) - math.log(G_kept)) / math.log(4.0))
+    return 2.0 ** k if abs(k) <= 16 and G_d0 == G_kept * 4.0 ** k else None
 
 
 def clear_kept_tables() -> None:

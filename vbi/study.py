@@ -19,7 +19,9 @@ fastest; the case index is the row-major index of the grid. With road.realisatio
 case i's road seed is drawn from numpy.random.SeedSequence(entropy = the base
 road.seed, spawn_key = (i,)), or (r,) with common_roads: it depends on the case (or
 realisation) index alone, never on chunks, order or workers, and a case reruns alone
-with `vbi simulate --set road.seed=<its seed>`.
+with `vbi simulate --set road.seed=<its seed>`. With common_roads and road.realisations
+the first axis, the cases of a realisation are next to each other and share its road
+table (vbi.road.shared_table: a few tables are kept).
 
 File names (road.harmonics_csv, road.profile_csv: every text-valued field names a file)
 are read relative to the study file's folder, wherever the sweep is started; the cases

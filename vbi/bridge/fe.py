@@ -85,23 +85,31 @@ class BeamModel:
                 fixed.add(2 * i + 1)
         return np.setdiff1d(np.arange(2 * self.nodes.size), sorted(fixed))
 
-    def stiffness(self) -> scipy.sparse.csr_matrix:
-        """K of all DOFs (N/m, N, N m/rad), springs included."""
-        import scipy.sparse
+    def stiffness(self, dense: bool = False):
+        """K of all DOFs (N/m, N, N m/rad), springs included: a CSR matrix, or with dense
+        an array of the same entries (for the small models' eigh: scipy.sparse's
+        bookkeeping is most of their solve)."""
         h = np.diff(self.nodes)
-        K = _assemble(self.EI / h**3, _stiffness_pattern(h))
         springs = np.zeros(2 * self.nodes.size)
         for s in self.supports:
             i = self.node_of(s.x)
             springs[2 * i] += s.vertical
             springs[2 * i + 1] += s.rotational
+        if dense:
+            K = _assemble_dense(self.EI / h**3, _stiffness_pattern(h))
+            K[np.diag_indices_from(K)] += springs
+            return K
+        import scipy.sparse
+        K = _assemble(self.EI / h**3, _stiffness_pattern(h))
         return (K + scipy.sparse.diags(springs)).tocsr()
 
-    def mass(self, mu=None) -> scipy.sparse.csr_matrix:
+    def mass(self, mu=None, dense: bool = False):
         """Consistent M of all DOFs (kg, kg m, kg m^2); mu per element (default the
-        beam's)."""
+        beam's); CSR, or an array with dense."""
         h = np.diff(self.nodes)
         mu = self.mu if mu is None else mu
+        if dense:
+            return _assemble_dense(mu * h / 420, _mass_pattern(h))
         return _assemble(mu * h / 420, _mass_pattern(h)).tocsr()
 
     def modes(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -113,18 +121,20 @@ class BeamModel:
         rounding errors of eps EI / h^3, which shift omega_1 by about eps / (k_1 h)^4
         relatively (1e-5 at 3200 elements of a 100 m beam); the quotient, second order
         in the shape's error, does not (1e-10 there)."""
-        import scipy.linalg
-        import scipy.sparse.linalg
         free = self.free_dofs()
-        K = self.stiffness()[free][:, free]
-        M = self.mass()[free][:, free]
         if free.size > SPARSE_DOFS:
+            import scipy.sparse.linalg
+            K = self.stiffness()[free][:, free]
+            M = self.mass()[free][:, free]
             start = np.random.default_rng(0).standard_normal(free.size)  # reproducible
             _, vectors = scipy.sparse.linalg.eigsh(K.tocsc(), k=n, M=M.tocsc(), sigma=0.0,
                                                    which="LM", v0=start)
         else:
+            import scipy.linalg
             N = free.size
-            _, vectors = scipy.linalg.eigh(M.toarray(), K.toarray(),
+            kept = np.ix_(free, free)
+            M = self.mass(dense=True)[kept]
+            _, vectors = scipy.linalg.eigh(M, self.stiffness(dense=True)[kept],
                                            subset_by_index=[N - n, N - 1])
         vectors /= np.sqrt(np.einsum("ij,ij->j", vectors, M @ vectors))
         full = np.zeros((2 * self.nodes.size, n))
@@ -232,6 +242,17 @@ def _assemble(scale, pattern) -> scipy.sparse.coo_matrix:
     n = 2 * (E + 1)
     return scipy.sparse.coo_matrix(((scale[:, None, None] * pattern).ravel(), (rows, cols)),
                                    shape=(n, n))
+
+
+def _assemble_dense(scale, pattern) -> np.ndarray:
+    """_assemble's matrix as an array: each entry the same sum, in the same order (at most
+    two elements share an entry: 0 + first + second)."""
+    E = scale.size
+    dofs = 2 * np.arange(E)[:, None] + np.arange(4)
+    out = np.zeros((2 * (E + 1), 2 * (E + 1)))
+    np.add.at(out, (np.repeat(dofs, 4, axis=1), np.tile(dofs, (1, 4))),
+              (scale[:, None, None] * pattern).reshape(E, 16))
+    return out
 
 
 def mesh(breakpoints, h) -> np.ndarray:
