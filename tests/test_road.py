@@ -370,16 +370,16 @@ def test_tables_are_not_shared_across_seeds_or_spans():
 
 
 def test_kept_tables_stay_within_their_byte_budget(monkeypatch):
-    # the newest tables up to ROAD_TABLES_BYTES: one table's room keeps the last alone,
-    # and a table larger than the budget is not kept at all
+    # the most recently used tables up to ROAD_TABLES_BYTES: room for two keeps the one
+    # used again (3) and the newest (5), and a table larger than the budget is not kept
     road.clear_kept_tables()
     section, span = road_section(seed=3), (0.0, 50.0)
     size = road.road_table(road.from_config(section), *span).nbytes
-    monkeypatch.setattr(road, "ROAD_TABLES_BYTES", size)
-    for seed in (3, 4, 5):
+    monkeypatch.setattr(road, "ROAD_TABLES_BYTES", 2 * size)
+    for seed in (3, 4, 3, 5):
         section = road_section(seed=seed)
         road.shared_table(section, road.from_config(section), *span)
-    assert [key[0] for key in road._TABLES] == [5]
+    assert [key[0] for key in road._TABLES] == [3, 5]
     monkeypatch.setattr(road, "ROAD_TABLES_BYTES", size - 1)
     road.clear_kept_tables()
     road.shared_table(section, road.from_config(section), *span)

@@ -846,7 +846,7 @@ def road_table(surface, x_start: float, x_end: float, contact_length: float = 0.
     return _table(lo, h, *moving_average(raw, contact_length, lo + h * np.arange(points)))
 
 
-#: bytes of road tables kept for reuse (the most recent first; a larger table is not
+#: bytes of road tables kept for reuse (the most recently used; a larger table is not
 #: kept), ISO 8608 roads only: a study with common roads (`[study] common_roads`) gives
 #: realisation r the same phases in every configuration, so its cases share one table
 #: per realisation (see `shared_table`); the paper's crossing's table is 160 kB
@@ -867,14 +867,17 @@ def shared_table(road, surface, x_start: float, x_end: float, margin: float = 0.
     step from them to the table (complex products, FFT, sums, the moving average) is
     linear in them, and a scaling by a power of 2 is exact in binary floating point
     (tests/test_road.py compares the classes A to E with their tables computed anew).
-    The last tables, ROAD_TABLES_BYTES at most, are kept; the caller gets its own copy."""
+    The most recently used tables, ROAD_TABLES_BYTES at most, are kept; the caller gets
+    its own copy."""
     G_d0 = design_G_d(road) if not (road.profile_csv or road.harmonics_csv) else None
     if G_d0 is None or not np.any(surface.amplitude):
         return road_table(surface, x_start, x_end, road.contact_length, margin)
     key = (road.seed, road.n_min, road.n_max, road.N, road.waviness, road.amplitude,
            road.contact_length, float(x_start), float(x_end), float(margin))
     with _TABLES_LOCK:
-        kept = _TABLES.get(key)
+        kept = _TABLES.pop(key, None)
+        if kept is not None:
+            _TABLES[key] = kept  # now the most recently used
     if kept is not None:
         scale = _power_of_two_scale(G_d0, kept[0])
         if scale is not None and np.array_equal(surface.amplitude, kept[1] * scale):
@@ -886,8 +889,8 @@ def shared_table(road, surface, x_start: float, x_end: float, margin: float = 0.
         with _TABLES_LOCK:
             _TABLES.pop(key, None)
             _TABLES[key] = (G_d0, surface.amplitude, table.copy())
-            while sum(kept[2].nbytes for kept in _TABLES.values()) > ROAD_TABLES_BYTES:
-                del _TABLES[next(iter(_TABLES))]
+            while sum(entry[2].nbytes for entry in _TABLES.values()) > ROAD_TABLES_BYTES:
+                del _TABLES[next(iter(_TABLES))]  # the least recently used
     return table
 
 
