@@ -150,8 +150,13 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
         t, last = timing.processes(commands, rounds=args.command_rounds, cwd=folder)
     n = {k: r * configurations for k, r in sizes.items()}
     wall = {k: t.median(k, "wall") for k in commands}
-    per_case = (wall["large 2"] - wall["small 2"]) / (n["large"] - n["small"])
-    start_up = wall["small 2"] - per_case * n["small"]
+
+    def cost(prefix=""):
+        """(s per case: the slope between the two sizes, s fixed) of the sweeps `prefix`."""
+        slope = (wall[f"{prefix}large 2"] - wall[f"{prefix}small 2"]) / (n["large"] - n["small"])
+        return slope, wall[f"{prefix}small 2"] - slope * n["small"]
+
+    per_case, start_up = cost()
     row(f"vbi sweep, whole command, {n['small']} / {n['large']} cases, 2 cores: wall [s]",
         f"{wall['small 2']:.1f} / {wall['large 2']:.1f}")
     row("  per case (slope between the two) [ms]; fixed (start-up, validation) [s]",
@@ -173,12 +178,9 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
     million = start_up + per_case * 1e6
     row("examples/million.toml (1e6 crossings, common roads), extrapolated, 2 cores [min]",
         f"{million / 60:.1f}", "< 10", million < 600)
-    per_case_independent = ((wall["independent large 2"] - wall["independent small 2"])
-                            / (n["large"] - n["small"]))
-    start_independent = wall["independent small 2"] - per_case_independent * n["small"]
+    per_case, start_up = cost("independent ")
     row("  the same with independent roads (common_roads = false): per case [ms]; 1e6 [min]",
-        f"{per_case_independent * 1e3:.2f}; "
-        f"{(start_independent + per_case_independent * 1e6) / 60:.1f}")
+        f"{per_case * 1e3:.2f}; {(start_up + per_case * 1e6) / 60:.1f}")
 
 
 def main() -> int:
