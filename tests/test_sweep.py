@@ -14,7 +14,7 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from vbi import __version__, batch, study
+from vbi import __version__, batch, road, study
 from vbi.cli import main
 from vbi.crossing import Crossing
 from vbi.generated import half_car
@@ -99,6 +99,24 @@ def test_table_rows_equal_single_runs_with_units_and_provenance(reference):
     assert meta["study_toml"] == STUDY and meta["vbi_version"] == __version__
     assert meta["kernels"] == {"vbi.generated.half_car": half_car.INPUT_HASH}
     assert not Parts(out).folder.exists()
+
+
+def test_parts_are_gathered_into_row_groups_of_the_same_rows(reference, tmp_path,
+                                                               monkeypatch):
+    # the writer keeps each row group's metadata until it closes (memory grew with the
+    # number of parts): parts of 3 rows gathered into row groups of >= 10 rows (4 parts
+    # each), the same table as the reference's single row group
+    from vbi import sweep_parts
+
+    path, table, out = reference
+    assert pq.ParquetFile(out).metadata.num_row_groups == 1  # 48 rows < ROW_GROUP_ROWS
+    monkeypatch.setattr(sweep_parts, "ROW_GROUP_ROWS", 10)
+    small = tmp_path / "small.parquet"
+    assert main(["sweep", str(path), "--out", str(small), "--quiet"]) == 0
+    groups = pq.ParquetFile(small).metadata
+    assert [groups.row_group(g).num_rows for g in range(groups.num_row_groups)] == \
+        [12, 12, 12, 12]
+    pd.testing.assert_frame_equal(pd.read_parquet(small), table)
 
 
 def test_csv_output_holds_the_same_table_with_a_progress_bar(reference, tmp_path, capsys):
@@ -267,6 +285,28 @@ def test_batch_columns_follow_the_study_metrics():
     assert batch.metric_columns(kernel, 2, ("deflection",)) == [
         "deflection_1_peak [m]", "deflection_1_static_peak [m]", "deflection_2_peak [m]",
         "deflection_2_static_peak [m]", "daf_1 [-]", "daf_2 [-]"]
+
+
+def test_the_million_on_common_roads_gives_each_case_its_single_run():
+    # examples/million.toml with 2 realisations (40 cases, one chunk): the 20 cases of a
+    # realisation are consecutive and share its seed; through the sweep's chunk (shared,
+    # class-scaled road tables) a case's metrics are those of its own single run
+    text = (ROOT / "examples" / "million.toml").read_text()
+    s = study.parse(text.replace("road.realisations = 50000", "road.realisations = 2")
+                    .replace("chunk = 250", "chunk = 40"))
+    assert s.n_cases == 40 and s.common_roads
+    assert len({s.case(i)[1].road.seed for i in range(20)}) == 1
+    assert s.case(19)[1].road.seed != s.case(20)[1].road.seed
+    frame, _ = run_chunk(s, 0, threads=2)
+    for i in (1, 4, 23):  # class B and E after class A of realisation 0; realisation 1
+        _, scenario = s.case(i)
+        road.clear_kept_tables()  # the single run makes its own table
+        result = Crossing(scenario).run()
+        row = frame.iloc[i]
+        assert row["y_s1_ddot_peak [m/s^2]"] == pytest.approx(
+            np.abs(result["y_s1_ddot"]).max(), rel=1e-12)
+        assert row["tyre_force_1_min [N]"] == pytest.approx(result["tyre_force_1"].min(),
+                                                            rel=1e-12)
 
 
 def test_example_studies_are_valid_and_the_readme_one_has_10000_crossings():

@@ -40,6 +40,11 @@ RUN_KEYS = ("study_sha256", "inputs", "vbi_version", "vbi_sources_sha256", "kern
             "n_cases", "chunk")
 #: at most this many one-line reports of bad parts, then one line for the rest
 REPORTED = 10
+#: rows per row group of the assembled Parquet table (parts are gathered into row groups
+#: of at least this many rows): the writer keeps every row group's metadata until it
+#: closes, about 7 kB each for 35 columns, so a row group per part (4000 for the million)
+#: grew the assembly by 260 MB; gathered, 16 row groups and 18 MB of rows at a time
+ROW_GROUP_ROWS = 65536
 
 
 def note(message: str) -> None:
@@ -285,14 +290,21 @@ class Parts:
                 yield table
 
         def write_parquet(fh):
-            writer = None
+            import pyarrow as pa
+
+            writer, gathered = None, []
             try:
                 for table in tables():
                     if writer is None:
                         schema = table.schema.with_metadata(
                             {**(table.schema.metadata or {}), b"vbi": json.dumps(meta).encode()})
                         writer = pq.ParquetWriter(fh, schema)
-                    writer.write_table(table)
+                    gathered.append(table)
+                    if sum(t.num_rows for t in gathered) >= ROW_GROUP_ROWS:
+                        writer.write_table(pa.concat_tables(gathered))
+                        gathered = []
+                if gathered:
+                    writer.write_table(pa.concat_tables(gathered))
             finally:
                 if writer is not None:
                     writer.close()
