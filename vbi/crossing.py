@@ -153,8 +153,8 @@ class Crossing:
         self._check_road_resolution()
         x_lo = values["u0"] + min(offsets)  # rear contact at t = 0
         x_hi = L + scenario.run.run_out + max(offsets) - min(offsets)  # front at t_end
-        self.road_span = (x_lo, x_hi, scenario.road.contact_length)  # m: the table's reach
-        self.road = road_module.shared_table(scenario.road, self.harmonics, x_lo, x_hi,
+        self.road_span = (x_lo, x_hi)  # m: the contacts' reach, the table's less its margin
+        self.road = road_module.shared_table(scenario.road, self.harmonics, *self.road_span,
                                              margin=1.0)
         self.time = motion.step_grid(nodes, scenario.run.dt)
         self.unilateral = scenario.run.contact == "unilateral"
@@ -169,7 +169,7 @@ class Crossing:
         crossing.scenario = scenario
         crossing.harmonics = road_module.from_config(scenario.road)
         crossing.road = road_module.shared_table(scenario.road, crossing.harmonics,
-                                                 *self.road_span[:2], margin=1.0)
+                                                 *self.road_span, margin=1.0)
         return crossing
 
     # --- checks before the run ----------------------------------------------------------

@@ -292,19 +292,18 @@ class Parts:
         def write_parquet(fh):
             import pyarrow as pa
 
-            writer, gathered = None, []
+            writer, gathered, rows = None, [], 0
             try:
-                for table in tables():
+                for k, table in enumerate(tables()):
                     if writer is None:
                         schema = table.schema.with_metadata(
                             {**(table.schema.metadata or {}), b"vbi": json.dumps(meta).encode()})
                         writer = pq.ParquetWriter(fh, schema)
                     gathered.append(table)
-                    if sum(t.num_rows for t in gathered) >= ROW_GROUP_ROWS:
-                        writer.write_table(pa.concat_tables(gathered))
-                        gathered = []
-                if gathered:
-                    writer.write_table(pa.concat_tables(gathered))
+                    rows += table.num_rows
+                    if rows >= ROW_GROUP_ROWS or k == study.n_chunks - 1:
+                        writer.write_table(pa.concat_tables(gathered))  # one row group
+                        gathered, rows = [], 0
             finally:
                 if writer is not None:
                     writer.close()
