@@ -18,6 +18,8 @@ from types import ModuleType
 
 import numpy as np
 
+from .params import DEFAULT_MODEL
+
 log = logging.getLogger("vbi")
 
 PARTIAL = "_partial"
@@ -39,7 +41,7 @@ def model_module(model: str) -> ModuleType:
     return importlib.import_module(f"vbi.generated.{model}")
 
 
-def load(model: str = "half_car", surface_velocity: str = "total") -> ModuleType:
+def load(model: str = DEFAULT_MODEL, surface_velocity: str = "total") -> ModuleType:
     """The generated module of a model; `partial` selects the App. A.5 reading (the same
     module when the reading does not change the model's equations)."""
     if model not in available_models():
