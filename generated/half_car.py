@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e7271969dacaaa7430b97d19093ef8ff6f8f316debae1d4f63274ca5491d59e2
+# vbi-generated: sha256=c559d36da3cac3697bb4ec40ae7f492f5fa94c320c47ba75073baa5d04acd327
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "e7271969dacaaa7430b97d19093ef8ff6f8f316debae1d4f63274ca5491d59e2"
+INPUT_HASH = "c559d36da3cac3697bb4ec40ae7f492f5fa94c320c47ba75073baa5d04acd327"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -2008,8 +2008,50 @@ def batch_metric_names(weighted, n_probes):
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
+def static_peaks(time, params, bridge, probes, static, peaks):
+    """peaks[o] = max over the grid `time` (s) of |y_static(x_o, t)| (m), the denominator
+    of the dynamic amplification factor: y_static(x_o) = -sum_j phi_j(x_o) sum_k F_k
+    phi_j(xi_k) / omega_j^2, F_k = static[k] the contact forces of the vehicle at rest on
+    a smooth road (N), over the contacts on the bridge (0 < xi_k < L); probes: (n_probes,
+    n_modes) shapes phi_j(x_o). It reads neither the state nor the road, so cases that
+    differ in those alone share it (vbi.batch computes it once for them)."""
+    n_modes = probes.shape[1]
+    n_probes = probes.shape[0]
+    phi = numpy.empty((N_CONTACTS, n_modes))
+    dphi = numpy.empty((N_CONTACTS, n_modes))
+    on = numpy.empty(N_CONTACTS, dtype=numpy.int64)
+    loads = numpy.empty(n_modes)
+    peaks[:] = 0.0
+    for s in range(time.shape[0]):
+        # the contacts on the bridge only: one off it adds static[k] * (+-0) to each
+        # mode's load, which changes no sum (the loads start at +0); with none on it,
+        # y_static = +-0 leaves the peaks as they are.
+        t = time[s]
+        n_on = 0
+        for k in range(N_CONTACTS):
+            xi = contact_position(t, params, k)
+            if 0.0 < xi < bridge[0]:
+                on[n_on] = k
+                n_on += 1
+                _shapes(xi, bridge, phi, dphi, k)
+        if n_on == 0:
+            continue
+        for j in range(n_modes):
+            load = 0.0
+            for i in range(n_on):
+                k = on[i]
+                load += static[k] * phi[k, j]
+            loads[j] = load
+        for o in range(n_probes):
+            y_static = 0.0
+            for j in range(n_modes):
+                y_static -= probes[o, j] * loads[j] / bridge[HEADER + j]
+            peaks[o] = max(peaks[o], abs(y_static))
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
 def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilateral, sos,
-                     fs_hz, weighted, metrics):
+                     fs_hz, weighted, with_static, metrics):
     """One crossing's metrics (order of batch_metric_names) without keeping its histories.
 
     Integrates with rk4 itself, WINDOW_STEPS steps per call, each call starting from the
@@ -2022,7 +2064,10 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     sections sos[w] (rows b0 b1 b2 a0 a1 a2, a0 = 1), transposed direct form II started
     at rest (as scipy.signal.sosfilt); fs_hz is the sampling rate in Hz for the VDV.
     Static deflection: y_static(x_o) = -sum_j phi_j(x_o) sum_k F_k phi_j(xi_k) / omega_j^2,
-    F_k the contact forces of the vehicle at rest on a smooth road.
+    F_k the contact forces of the vehicle at rest on a smooth road (static_peaks); with
+    with_static False its peaks are not computed and their entries of metrics are left as
+    they are (vbi.batch copies them from a case of the same grid, parameters, bridge and
+    output points: they read neither state nor road).
     Memory: O(WINDOW_STEPS state size), whatever the number of steps.
     Returns -1, or the index of the first step whose state is not finite (metrics nan), or
     -2 (too many tyre switches).
@@ -2041,16 +2086,6 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     forces = numpy.empty((window + 1, 2))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
-    smooth = numpy.zeros(6)
-    smooth[1] = 1.0
-    static = numpy.empty(2)
-    outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
-            numpy.ones(N_CONTACTS), static)
-    phi = numpy.empty((N_CONTACTS, n_modes))
-    dphi = numpy.empty((N_CONTACTS, n_modes))
-    on = numpy.empty(N_CONTACTS, dtype=numpy.int64)
-    loads = numpy.empty(n_modes)
     # running metrics
     peak = numpy.zeros(N_VEHICLE)
     square = numpy.zeros(N_VEHICLE)
@@ -2063,6 +2098,14 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     left_road = numpy.zeros(N_CONTACTS)
     deflection_peak = numpy.zeros(n_probes)
     static_peak = numpy.zeros(n_probes)
+    if with_static:
+        # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
+        smooth = numpy.zeros(6)
+        smooth[1] = 1.0
+        static = numpy.empty(2)
+        outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
+                numpy.ones(N_CONTACTS), static)
+        static_peaks(time, params, bridge, probes, static, static_peak)
     x = state0.copy()
     start = 0
     while True:
@@ -2105,30 +2148,6 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 for j in range(n_modes):
                     y += probes[o, j] * states[r, N_VEHICLE + j]
                 deflection_peak[o] = max(deflection_peak[o], abs(y))
-            # the static deflection from the contacts on the bridge only: one off it adds
-            # static[k] * (+-0) to each mode's load, which changes no sum (the loads start
-            # at +0); with none on it, y_static = +-0 leaves the peaks as they are.
-            t = time[start + r]
-            n_on = 0
-            for k in range(N_CONTACTS):
-                xi = contact_position(t, params, k)
-                if 0.0 < xi < bridge[0]:
-                    on[n_on] = k
-                    n_on += 1
-                    _shapes(xi, bridge, phi, dphi, k)
-            if n_on == 0:
-                continue
-            for j in range(n_modes):
-                load = 0.0
-                for i in range(n_on):
-                    k = on[i]
-                    load += static[k] * phi[k, j]
-                loads[j] = load
-            for o in range(n_probes):
-                y_static = 0.0
-                for j in range(n_modes):
-                    y_static -= probes[o, j] * loads[j] / bridge[HEADER + j]
-                static_peak[o] = max(static_peak[o], abs(y_static))
         if last:
             break
         for i in range(n):
@@ -2157,14 +2176,15 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     i += 2 * N_CONTACTS
     for o in range(n_probes):
         metrics[i] = deflection_peak[o]
-        metrics[i + 1] = static_peak[o]
+        if with_static:
+            metrics[i + 1] = static_peak[o]
         i += 2
     return -1
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
 def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, sos, fs_hz,
-                            weighted, metrics):
+                            weighted, with_static, metrics):
     """crossing_metrics with every tyre on the road (not unilateral): the same numbers,
     through rk4_bonded alone (what rk4 runs then), so rk4's general loop for flying tyres
     and kernel.outputs are not compiled for it (vbi.batch calls it for bonded cases)."""
@@ -2182,22 +2202,6 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     forces = numpy.empty((window + 1, 2))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
-    smooth = numpy.zeros(6)
-    smooth[1] = 1.0
-    # (X = 0 on the road alone, no modes: a zero-length step of rk4_bonded, as
-    # Crossing.static_contact_forces)
-    alone = numpy.zeros(HEADER)
-    alone[0] = bridge[0]
-    rest = numpy.zeros((2, 2))
-    rk4_bonded(numpy.zeros(2), numpy.zeros(2 * N_VEHICLE), params, alone, smooth,
-               numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
-               numpy.empty((2, N_VEHICLE)), rest)
-    static = rest[0]
-    phi = numpy.empty((N_CONTACTS, n_modes))
-    dphi = numpy.empty((N_CONTACTS, n_modes))
-    on = numpy.empty(N_CONTACTS, dtype=numpy.int64)
-    loads = numpy.empty(n_modes)
     # running metrics
     peak = numpy.zeros(N_VEHICLE)
     square = numpy.zeros(N_VEHICLE)
@@ -2210,6 +2214,20 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     left_road = numpy.zeros(N_CONTACTS)
     deflection_peak = numpy.zeros(n_probes)
     static_peak = numpy.zeros(n_probes)
+    if with_static:
+        # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
+        smooth = numpy.zeros(6)
+        smooth[1] = 1.0
+        # (X = 0 on the road alone, no modes: a zero-length step of rk4_bonded, as
+        # Crossing.static_contact_forces)
+        alone = numpy.zeros(HEADER)
+        alone[0] = bridge[0]
+        rest = numpy.zeros((2, 2))
+        rk4_bonded(numpy.zeros(2), numpy.zeros(2 * N_VEHICLE), params, alone, smooth,
+                   numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
+                   numpy.empty((2, N_VEHICLE)), rest)
+        static = rest[0]
+        static_peaks(time, params, bridge, probes, static, static_peak)
     x = state0.copy()
     start = 0
     while True:
@@ -2252,30 +2270,6 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 for j in range(n_modes):
                     y += probes[o, j] * states[r, N_VEHICLE + j]
                 deflection_peak[o] = max(deflection_peak[o], abs(y))
-            # the static deflection from the contacts on the bridge only: one off it adds
-            # static[k] * (+-0) to each mode's load, which changes no sum (the loads start
-            # at +0); with none on it, y_static = +-0 leaves the peaks as they are.
-            t = time[start + r]
-            n_on = 0
-            for k in range(N_CONTACTS):
-                xi = contact_position(t, params, k)
-                if 0.0 < xi < bridge[0]:
-                    on[n_on] = k
-                    n_on += 1
-                    _shapes(xi, bridge, phi, dphi, k)
-            if n_on == 0:
-                continue
-            for j in range(n_modes):
-                load = 0.0
-                for i in range(n_on):
-                    k = on[i]
-                    load += static[k] * phi[k, j]
-                loads[j] = load
-            for o in range(n_probes):
-                y_static = 0.0
-                for j in range(n_modes):
-                    y_static -= probes[o, j] * loads[j] / bridge[HEADER + j]
-                static_peak[o] = max(static_peak[o], abs(y_static))
         if last:
             break
         for i in range(n):
@@ -2304,7 +2298,8 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     i += 2 * N_CONTACTS
     for o in range(n_probes):
         metrics[i] = deflection_peak[o]
-        metrics[i + 1] = static_peak[o]
+        if with_static:
+            metrics[i + 1] = static_peak[o]
         i += 2
     return -1
 
@@ -2336,4 +2331,4 @@ def rk4_batch(times, time_start, states0, state_start, params, bridges, bridge_s
             params[i], bridges[bridge_start[i]:bridge_start[i + 1]],
             probes[probe_start[i]:probe_start[i + 1]].reshape((rows, n_modes)),
             roads[road_start[i]:road_start[i + 1]], limits[state_start[i]:state_start[i + 1]],
-            unilateral[i], sos[i], fs_hz[i], weighted, metrics[i])
+            unilateral[i], sos[i], fs_hz[i], weighted, True, metrics[i])

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=52c0a5725810ab9bd246e9954ee113e6f00d8df0bda0b7dc4ee18101b7a490df
+# vbi-generated: sha256=a368e86f4a1990c3e4b003ea550f4f3d1bc35c76234f2f9905d5136a7e77093f
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with fastmath.py.j2, trig.py.j2, bridge_road.py.j2)
@@ -92,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "52c0a5725810ab9bd246e9954ee113e6f00d8df0bda0b7dc4ee18101b7a490df"
+INPUT_HASH = "a368e86f4a1990c3e4b003ea550f4f3d1bc35c76234f2f9905d5136a7e77093f"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

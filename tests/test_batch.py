@@ -268,3 +268,45 @@ def test_static_peak_is_the_per_step_sum_over_all_contacts_bit_for_bit(overrides
     for o, value in enumerate(expected, start=1):
         assert value > 0.0
         assert metrics[names.index(f"deflection_{o}_static_peak")] == value, o
+
+
+def test_cases_of_one_configuration_share_their_static_peaks_bit_for_bit():
+    """vbi.batch computes the static deflection peaks (kernel.static_peaks: grid, parameters,
+    bridge and output points alone) once per configuration: road realisations and classes
+    of one configuration take their first case's; another EI or speed its own. Each equals
+    the case's own peaks, computed alone (with_static True), bit for bit; rk4_batch (every
+    case its own) gives the same metrics; and a grid that differs inside alone is not
+    shared."""
+    base = Scenario().replace(**{"bridge.outputs": [12.5, 25.0]})
+    template = Crossing(base)
+    softer = Crossing(base.replace(**{"bridge.EI": 4e9}))
+    crossings = [template,
+                 template.with_road_seed(base.replace(**{"road.seed": 5})),
+                 Crossing(base.replace(**{"road.class": "C"})),
+                 softer,
+                 Crossing(base.replace(**{"vehicle.speed_kmh": 54.0})),
+                 softer.with_road_seed(base.replace(**{"bridge.EI": 4e9, "road.seed": 9}))]
+    packed = batch.pack(crossings)
+    kernel = template.kernel
+    np.testing.assert_array_equal(batch._static_representatives(kernel, packed),
+                                  [0, 0, 0, 3, 4, 3])
+    shared = batch.integrate(kernel, packed)
+    names = kernel.batch_metric_names(batch._weighted(kernel), 2)
+    static = [names.index(f"deflection_{o}_static_peak") for o in (1, 2)]
+    for i, crossing in enumerate(crossings):
+        alone = batch.integrate(kernel, batch.pack([crossing]))[0]
+        np.testing.assert_array_equal(shared[i], alone)
+    # y_static = sum of F phi phi / omega^2, omega^2 proportional to EI: the peaks scale as 1/EI
+    assert shared[0, static[0]] > 0
+    np.testing.assert_allclose(shared[3, static] / shared[0, static], base.bridge.EI / 4e9,
+                               rtol=1e-12)
+    assert shared[4, static[0]] != shared[0, static[0]]  # another speed: another grid
+    parallel = batch.pack(crossings)
+    kernel.rk4_batch(*parallel)
+    np.testing.assert_array_equal(parallel[-2], shared)
+    # the same ends and length, one time inside moved: computed on its own
+    doctored = list(batch.pack(crossings[:2]))
+    times = doctored[0].copy()
+    times[doctored[1][1] + 100] += 1e-9
+    doctored[0] = times
+    np.testing.assert_array_equal(batch._static_representatives(kernel, doctored), [0, 1])

@@ -235,6 +235,27 @@ def pack(crossings) -> tuple:
             np.zeros((len(cases), n_metrics)), np.zeros(len(cases), dtype=np.int64))
 
 
+def _static_representatives(kernel, arguments) -> np.ndarray:
+    """For each case of packed arguments the first case of the same time grid, parameters,
+    bridge array, output points and contact law: its static deflection peaks are this
+    case's (kernel.static_peaks reads nothing else), computed once for all of them (a
+    study's road realisations and classes: a fifth of a case's time in the kernel)."""
+    (times, time_start, _, _, params, bridges, bridge_start, probes, probe_start, _, _, _,
+     unilateral) = arguments[:13]
+    first = np.arange(len(params))
+    seen = {}
+    for i in range(len(params)):
+        time = times[time_start[i]:time_start[i + 1]]
+        key = (time.size, time[0], time[-1], params[i].tobytes(),
+               bridges[bridge_start[i]:bridge_start[i + 1]].tobytes(),
+               probes[probe_start[i]:probe_start[i + 1]].tobytes(),
+               bool(bonded(kernel, unilateral[i])))
+        j = seen.setdefault(key, i)
+        if j != i and np.array_equal(time, times[time_start[j]:time_start[j + 1]]):
+            first[i] = j
+    return first
+
+
 def integrate(kernel, arguments) -> np.ndarray:
     """The kernel's crossing_metrics for each case of packed arguments (those of its
     rk4_batch, the same numbers; crossing_metrics_bonded for bonded tyres where the model
@@ -247,7 +268,10 @@ def integrate(kernel, arguments) -> np.ndarray:
      probe_start, roads, road_start, limits, unilateral, sos, fs_hz, weighted, metrics,
      failed) = arguments
 
+    first = _static_representatives(kernel, arguments)
+
     def one(i):
+        with_static = first[i] == i
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - kernel.N_VEHICLE
         rows = (probe_start[i + 1] - probe_start[i]) // max(n_modes, 1)
         case = (times[time_start[i]:time_start[i + 1]],
@@ -258,12 +282,20 @@ def integrate(kernel, arguments) -> np.ndarray:
                 limits[state_start[i]:state_start[i + 1]])
         if bonded(kernel, unilateral[i]):  # as vbi.kernels.rk4 decides
             failed[i] = kernel.crossing_metrics_bonded(*case, sos[i], fs_hz[i], weighted,
-                                                       metrics[i])
+                                                       with_static, metrics[i])
         else:
             failed[i] = kernel.crossing_metrics(*case, unilateral[i], sos[i], fs_hz[i],
-                                                weighted, metrics[i])
+                                                weighted, with_static, metrics[i])
 
     _map(one, range(len(params)), min(numba.get_num_threads(), len(params)))
+    shared = np.flatnonzero(first != np.arange(len(first)))
+    if shared.size:  # the static peaks of their first case of the same configuration
+        n_modes = (state_start[1] - state_start[0]) // 2 - kernel.N_VEHICLE
+        names = kernel.batch_metric_names(weighted, (probe_start[1] - probe_start[0])
+                                          // max(n_modes, 1))
+        static = [j for j, name in enumerate(names) if name.endswith("_static_peak")]
+        ok = shared[failed[shared] == -1]
+        metrics[np.ix_(ok, static)] = metrics[np.ix_(first[ok], static)]
     bad = np.flatnonzero(failed != -1)
     if bad.size:
         i = int(bad[0])
