@@ -290,6 +290,10 @@ def kernel_context(derived: Derived) -> dict:
         parameters=parameters,
         units=[units[p] for p in parameters],
         offsets=[printer.doprint(o) for o in model.contact_offsets],
+        # the parameters of the motion and of the contacts' positions: one value for all the
+        # cases of a call of rk4_bonded_cases (the others are a lane each)
+        kinematic=sorted({"u0", "v", "a"} | {str(sym) for o in model.contact_offsets
+                                              for sym in o.free_symbols}),
         n_vehicle=nv,
         n_contacts=nc,
         output_names=list(derived.outputs),

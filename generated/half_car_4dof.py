@@ -1,4 +1,4 @@
-# vbi-generated: sha256=15b2119a1e029dbd4ba446d29875a38f45d1eb1af0bcc3e287da95f3ec819fc4
+# vbi-generated: sha256=be456e93dc09098b427d9b393deb2d895b5de9d9a7f67999425a5a0ade82b7a7
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "15b2119a1e029dbd4ba446d29875a38f45d1eb1af0bcc3e287da95f3ec819fc4"
+INPUT_HASH = "be456e93dc09098b427d9b393deb2d895b5de9d9a7f67999425a5a0ade82b7a7"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2
@@ -1072,7 +1072,9 @@ def _lanes_binary(name):
 
 
 for _operator, _instruction in ((operator.add, "fadd"), (operator.sub, "fsub"),
-                                (operator.mul, "fmul"), (operator.truediv, "fdiv")):
+                                (operator.mul, "fmul"), (operator.truediv, "fdiv"),
+                                (operator.iadd, "fadd"), (operator.isub, "fsub"),
+                                (operator.imul, "fmul"), (operator.itruediv, "fdiv")):
     @infer_global(_operator)
     class _LanesBinary(AbstractTemplate):
         def generic(self, args, kws):
@@ -1817,6 +1819,988 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     return -1
 
 
+
+
+#: cases integrated at once by rk4_bonded_cases, one per lane of a Lanes value
+CASES = LANES
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _road_cases(road, x):
+    """road_at of CASES road tables at one x, as Lanes: road[:, c] is case c's table, the
+    tables of one length, start x0 and step h (the nodes' heights and slopes differ). The
+    same operations as road_at, lane by lane, the node and weights found once."""
+    x0 = road[0, 0]
+    h = road[1, 0]
+    n_points = (road.shape[0] - 2) // 2
+    s = min(max((x - x0) / h, 0.0), n_points - 1.0)
+    j = min(int(s), n_points - 2)
+    tau = s - j
+    r0 = _load2(road, 2 + 2 * j, 0)
+    d0 = _load2(road, 3 + 2 * j, 0) * h
+    r1 = _load2(road, 4 + 2 * j, 0)
+    d1 = _load2(road, 5 + 2 * j, 0) * h
+    tau2 = tau * tau
+    tau3 = tau2 * tau
+    height = ((2.0 * tau3 - 3.0 * tau2 + 1.0) * r0 + (tau3 - 2.0 * tau2 + tau) * d0
+              + (-2.0 * tau3 + 3.0 * tau2) * r1 + (tau3 - tau2) * d1)
+    slope = ((6.0 * tau2 - 6.0 * tau) * r0 + (3.0 * tau2 - 4.0 * tau + 1.0) * d0
+             + (6.0 * tau - 6.0 * tau2) * r1 + (3.0 * tau2 - 2.0 * tau) * d1) / h
+    return height, slope
+#: the parameters rk4_bonded_cases takes from its first case (the motion and the contacts'
+#: positions: equal in the cases of one call); the others are a lane each
+SHARED_PARAMETERS = ("a", "b1", "b2", "u0", "v", )
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accelerations,
+                     outputs):
+    """rk4_bonded for CASES cases at once, case l in lane l of every Lanes value: each
+    case's states, accelerations and outputs are rk4_bonded's, bit for bit (every
+    operation is the same IEEE one, lane by lane; the contact sums are added in
+    rk4_bonded's order). The cases share the time grid, the SHARED_PARAMETERS (their
+    contacts are where case 0's are) and the bridge's mode shapes (bridges[l]: the same
+    array but for omega^2 and damping); each has its own parameters params[l], initial
+    state state0[l], road table road[:, l] (the tables of one length, start and step: the
+    cases' tables side by side) and limits[l]. Histories: states[s, CASES * i + l] is
+    state i of case l at time[s]; accelerations and outputs the same. Vectorised across
+    the cases:
+    one case's loop is a chain of dependent operations that leaves most of the machine's
+    vector width and pipelines idle. Returns -1, or 1 + the first step after which any
+    case's state left its limits (the caller integrates those cases one by one)."""
+    n = state0.shape[1]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    bridge = bridges[0]
+    constants_0 = _constants(params[0])
+    constants_1 = _constants(params[1])
+    constants_2 = _constants(params[2])
+    constants_3 = _constants(params[3])
+    u0 = constants_0[0]
+    v = constants_0[1]
+    a = constants_0[2]
+    m_a = _lanes(constants_0[3], constants_1[3], constants_2[3], constants_3[3])
+    J = _lanes(constants_0[4], constants_1[4], constants_2[4], constants_3[4])
+    m_t1 = _lanes(constants_0[5], constants_1[5], constants_2[5], constants_3[5])
+    m_t2 = _lanes(constants_0[6], constants_1[6], constants_2[6], constants_3[6])
+    b1 = constants_0[7]
+    b2 = constants_0[8]
+    k1 = _lanes(constants_0[9], constants_1[9], constants_2[9], constants_3[9])
+    k2 = _lanes(constants_0[10], constants_1[10], constants_2[10], constants_3[10])
+    c1 = _lanes(constants_0[11], constants_1[11], constants_2[11], constants_3[11])
+    c2 = _lanes(constants_0[12], constants_1[12], constants_2[12], constants_3[12])
+    k_t1 = _lanes(constants_0[13], constants_1[13], constants_2[13], constants_3[13])
+    k_t2 = _lanes(constants_0[14], constants_1[14], constants_2[14], constants_3[14])
+    c_t1 = _lanes(constants_0[15], constants_1[15], constants_2[15], constants_3[15])
+    c_t2 = _lanes(constants_0[16], constants_1[16], constants_2[16], constants_3[16])
+    g = _lanes(constants_0[17], constants_1[17], constants_2[17], constants_3[17])
+    term_const_0 = _lanes(constants_0[18], constants_1[18], constants_2[18], constants_3[18])
+    term_const_1 = _lanes(constants_0[19], constants_1[19], constants_2[19], constants_3[19])
+    term_const_2 = _lanes(constants_0[20], constants_1[20], constants_2[20], constants_3[20])
+    term_const_3 = _lanes(constants_0[21], constants_1[21], constants_2[21], constants_3[21])
+    term_const_4 = _lanes(constants_0[22], constants_1[22], constants_2[22], constants_3[22])
+    term_const_5 = _lanes(constants_0[23], constants_1[23], constants_2[23], constants_3[23])
+    term_const_6 = _lanes(constants_0[24], constants_1[24], constants_2[24], constants_3[24])
+    term_const_7 = _lanes(constants_0[25], constants_1[25], constants_2[25], constants_3[25])
+    term_const_8 = _lanes(constants_0[26], constants_1[26], constants_2[26], constants_3[26])
+    term_const_9 = _lanes(constants_0[27], constants_1[27], constants_2[27], constants_3[27])
+    term_const_10 = _lanes(constants_0[28], constants_1[28], constants_2[28], constants_3[28])
+    term_const_11 = _lanes(constants_0[29], constants_1[29], constants_2[29], constants_3[29])
+    term_const_12 = _lanes(constants_0[30], constants_1[30], constants_2[30], constants_3[30])
+    term_const_13 = _lanes(constants_0[31], constants_1[31], constants_2[31], constants_3[31])
+    term_const_14 = _lanes(constants_0[32], constants_1[32], constants_2[32], constants_3[32])
+    term_const_15 = _lanes(constants_0[33], constants_1[33], constants_2[33], constants_3[33])
+    term_const_16 = _lanes(constants_0[34], constants_1[34], constants_2[34], constants_3[34])
+    term_const_17 = _lanes(constants_0[35], constants_1[35], constants_2[35], constants_3[35])
+    term_const_18 = _lanes(constants_0[36], constants_1[36], constants_2[36], constants_3[36])
+    term_const_19 = _lanes(constants_0[37], constants_1[37], constants_2[37], constants_3[37])
+    term_const_20 = _lanes(constants_0[38], constants_1[38], constants_2[38], constants_3[38])
+    term_const_21 = _lanes(constants_0[39], constants_1[39], constants_2[39], constants_3[39])
+    term_const_22 = _lanes(constants_0[40], constants_1[40], constants_2[40], constants_3[40])
+    term_const_23 = _lanes(constants_0[41], constants_1[41], constants_2[41], constants_3[41])
+    lift_term_const_0 = _lanes(constants_0[42], constants_1[42], constants_2[42], constants_3[42])
+    lift_term_const_1 = _lanes(constants_0[43], constants_1[43], constants_2[43], constants_3[43])
+    lift_term_const_2 = _lanes(constants_0[44], constants_1[44], constants_2[44], constants_3[44])
+    lift_term_const_3 = _lanes(constants_0[45], constants_1[45], constants_2[45], constants_3[45])
+    lift_term_const_4 = _lanes(constants_0[46], constants_1[46], constants_2[46], constants_3[46])
+    lift_term_const_5 = _lanes(constants_0[47], constants_1[47], constants_2[47], constants_3[47])
+    lift_term_const_6 = _lanes(constants_0[48], constants_1[48], constants_2[48], constants_3[48])
+    lift_term_const_7 = _lanes(constants_0[49], constants_1[49], constants_2[49], constants_3[49])
+    lift_term_const_8 = _lanes(constants_0[50], constants_1[50], constants_2[50], constants_3[50])
+    lift_term_const_9 = _lanes(constants_0[51], constants_1[51], constants_2[51], constants_3[51])
+    out_term_const_0 = _lanes(constants_0[52], constants_1[52], constants_2[52], constants_3[52])
+    out_term_const_1 = _lanes(constants_0[53], constants_1[53], constants_2[53], constants_3[53])
+    out_term_const_2 = _lanes(constants_0[54], constants_1[54], constants_2[54], constants_3[54])
+    out_term_const_3 = _lanes(constants_0[55], constants_1[55], constants_2[55], constants_3[55])
+    out_term_const_4 = _lanes(constants_0[56], constants_1[56], constants_2[56], constants_3[56])
+    out_term_const_5 = _lanes(constants_0[57], constants_1[57], constants_2[57], constants_3[57])
+    L = bridge[0]
+    n_all = int(bridge[1])
+    sine = bridge[2] == 0.0
+    npad = (n_modes + LANES - 1) // LANES * LANES
+    # per mode and case (row j, column l), padded to npad modes with zeros: as rk4_bonded
+    omega2 = numpy.zeros((npad, CASES))
+    damping = numpy.zeros((npad, CASES))
+    xq = numpy.zeros((npad, CASES))
+    xqd = numpy.zeros((npad, CASES))
+    zq = numpy.zeros((npad, CASES))
+    zqd = numpy.zeros((npad, CASES))
+    increment_q = numpy.zeros((npad, CASES))
+    increment_qd = numpy.zeros((npad, CASES))
+    qdd = numpy.zeros((npad, CASES))
+    scale = numpy.zeros(npad)
+    dscale = numpy.zeros(npad)
+    for j in range(n_modes):
+        for c in range(CASES):
+            omega2[j, c] = bridges[c, HEADER + j]
+            damping[j, c] = bridges[c, HEADER + n_all + j]
+            xq[j, c] = state0[c, N_VEHICLE + j]
+            xqd[j, c] = state0[c, nq + N_VEHICLE + j]
+        scale[j] = bridge[3]
+        dscale[j] = bridge[3] * (j + 1) * numpy.pi / L
+    # the mode shapes at the contacts (shared by the cases), as rk4_bonded
+    shapes = numpy.zeros((6 * N_CONTACTS, npad))
+    first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
+    rotation = numpy.empty((N_CONTACTS, 2))
+    positions = numpy.empty(2 * N_CONTACTS)
+    rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((b1) - (b1)) / L)
+    rotation[1, 1], rotation[1, 0] = _sincos(numpy.pi * ((-b2) - (b1)) / L)
+    start_0 = _lanes(state0[0, 0], state0[1, 0], state0[2, 0], state0[3, 0])
+    start_rate_0 = _lanes(state0[0, nq + 0], state0[1, nq + 0], state0[2, nq + 0], state0[3, nq + 0])
+    y_a = start_0
+    y_a_dot = start_rate_0
+    start_1 = _lanes(state0[0, 1], state0[1, 1], state0[2, 1], state0[3, 1])
+    start_rate_1 = _lanes(state0[0, nq + 1], state0[1, nq + 1], state0[2, nq + 1], state0[3, nq + 1])
+    theta = start_1
+    theta_dot = start_rate_1
+    start_2 = _lanes(state0[0, 2], state0[1, 2], state0[2, 2], state0[3, 2])
+    start_rate_2 = _lanes(state0[0, nq + 2], state0[1, nq + 2], state0[2, nq + 2], state0[3, nq + 2])
+    y_t1 = start_2
+    y_t1_dot = start_rate_2
+    start_3 = _lanes(state0[0, 3], state0[1, 3], state0[2, 3], state0[3, 3])
+    start_rate_3 = _lanes(state0[0, nq + 3], state0[1, nq + 3], state0[2, nq + 3], state0[3, nq + 3])
+    y_t2 = start_3
+    y_t2_dot = start_rate_3
+    t = time[0]
+    u = u0 + v * t + 0.5 * a * t * t
+    if sine:
+        _sine_blocks(u + b1, u + b1, bridge, scale, dscale, rotation, shapes, first, first)
+    else:
+        positions[0] = u + b1
+        positions[1] = u + -b2
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
+    road_end_1, road_slope_end_1 = _road_cases(road, u + b1)
+
+    xi = u + b1
+    Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_1 = 1.0
+    road_end_2, road_slope_end_2 = _road_cases(road, u + -b2)
+
+    xi = u + -b2
+    Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_2 = 1.0
+    deflection_1_0 = _splat(0.0)
+    deflection_1_1 = _splat(0.0)
+    deflection_1_2 = _splat(0.0)
+    deflection_1_3 = _splat(0.0)
+    velocity_1_0 = _splat(0.0)
+    velocity_1_1 = _splat(0.0)
+    velocity_1_2 = _splat(0.0)
+    velocity_1_3 = _splat(0.0)
+    slope_1_0 = _splat(0.0)
+    slope_1_1 = _splat(0.0)
+    slope_1_2 = _splat(0.0)
+    slope_1_3 = _splat(0.0)
+    deflection_2_0 = _splat(0.0)
+    deflection_2_1 = _splat(0.0)
+    deflection_2_2 = _splat(0.0)
+    deflection_2_3 = _splat(0.0)
+    velocity_2_0 = _splat(0.0)
+    velocity_2_1 = _splat(0.0)
+    velocity_2_2 = _splat(0.0)
+    velocity_2_3 = _splat(0.0)
+    slope_2_0 = _splat(0.0)
+    slope_2_1 = _splat(0.0)
+    slope_2_2 = _splat(0.0)
+    slope_2_3 = _splat(0.0)
+    for block in range(0, npad, LANES):
+        j = block + 0
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
+        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
+        slope_1_0 = slope_1_0 + shapes[first + 2, j] * position
+        deflection_2_0 = deflection_2_0 + shapes[first + 1, j] * position
+        velocity_2_0 = velocity_2_0 + shapes[first + 1, j] * rate
+        slope_2_0 = slope_2_0 + shapes[first + 3, j] * position
+        j = block + 1
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
+        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
+        slope_1_1 = slope_1_1 + shapes[first + 2, j] * position
+        deflection_2_1 = deflection_2_1 + shapes[first + 1, j] * position
+        velocity_2_1 = velocity_2_1 + shapes[first + 1, j] * rate
+        slope_2_1 = slope_2_1 + shapes[first + 3, j] * position
+        j = block + 2
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
+        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
+        slope_1_2 = slope_1_2 + shapes[first + 2, j] * position
+        deflection_2_2 = deflection_2_2 + shapes[first + 1, j] * position
+        velocity_2_2 = velocity_2_2 + shapes[first + 1, j] * rate
+        slope_2_2 = slope_2_2 + shapes[first + 3, j] * position
+        j = block + 3
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
+        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
+        slope_1_3 = slope_1_3 + shapes[first + 2, j] * position
+        deflection_2_3 = deflection_2_3 + shapes[first + 1, j] * position
+        velocity_2_3 = velocity_2_3 + shapes[first + 1, j] * rate
+        slope_2_3 = slope_2_3 + shapes[first + 3, j] * position
+    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+    slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
+    deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+    velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+    slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
+    u_ddot = a
+    n_steps = time.shape[0] - 1
+    for s in range(n_steps + 1):
+        t = time[s]
+        _store2(states, s, CASES * 0, start_0)
+        _store2(states, s, CASES * (nq + 0), start_rate_0)
+        _store2(states, s, CASES * 1, start_1)
+        _store2(states, s, CASES * (nq + 1), start_rate_1)
+        _store2(states, s, CASES * 2, start_2)
+        _store2(states, s, CASES * (nq + 2), start_rate_2)
+        _store2(states, s, CASES * 3, start_3)
+        _store2(states, s, CASES * (nq + 3), start_rate_3)
+        for j in range(n_modes):
+            _store2(states, s, CASES * (N_VEHICLE + j), _load2(xq, j, 0))
+            _store2(states, s, CASES * (nq + N_VEHICLE + j), _load2(xqd, j, 0))
+        road_start_1 = road_end_1
+        road_slope_start_1 = road_slope_end_1
+        road_start_2 = road_end_2
+        road_slope_start_2 = road_slope_end_2
+        u_dot_start = v + a * t
+        if s < n_steps:
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            xi = u_mid + b1
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = _road_cases(road, xi)
+
+            road_end_1, road_slope_end_1 = _road_cases(road, u_end + b1)
+
+            xi = u_mid + -b2
+            Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_2, road_slope_mid_2 = _road_cases(road, xi)
+
+            road_end_2, road_slope_end_2 = _road_cases(road, u_end + -b2)
+
+            if sine:
+                _sine_blocks(u_mid + b1, u_end + b1, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                positions[0] = u_mid + b1
+                positions[2] = u_end + b1
+                positions[1] = u_mid + -b2
+                positions[3] = u_end + -b2
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
+        u_dot = u_dot_start
+        r_1 = road_start_1
+        dr_1 = road_slope_start_1
+        r_2 = road_start_2
+        dr_2 = road_slope_start_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
+        _store2(accelerations, s, CASES * 0, vehicle_acceleration_0)
+        _store2(accelerations, s, CASES * 1, vehicle_acceleration_1)
+        _store2(accelerations, s, CASES * 2, vehicle_acceleration_2)
+        _store2(accelerations, s, CASES * 3, vehicle_acceleration_3)
+        # outputs at time[s]
+        out_term_0 = Lambda_1*c_t1
+        out_term_1 = Lambda_2*c_t2
+        _store2(outputs, s, CASES * 0, gamma_1 * _splat(1.0) * (Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + out_term_0*slope_1*u_dot + out_term_0*velocity_1 + out_term_const_0*y_t1 + out_term_const_1*y_t1_dot + out_term_const_2))
+        _store2(outputs, s, CASES * 1, gamma_2 * _splat(1.0) * (Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + out_term_1*slope_2*u_dot + out_term_1*velocity_2 + out_term_const_3*y_t2 + out_term_const_4*y_t2_dot + out_term_const_5))
+
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = _load2(xq, j, 0)
+                q_i_dot = _load2(xqd, j, 0)
+                omega2_i = _load2(omega2, j, 0)
+                damping_i = _load2(damping, j, 0)
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 2, j]
+                phi_2 = shapes[first + 1, j]
+                dphi_2 = shapes[first + 3, j]
+                _store2(accelerations, s, CASES * (N_VEHICLE + j), contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i)
+            break
+        increment_0 = y_a_dot
+        increment_rate_0 = vehicle_acceleration_0
+        y_a = start_0 + half * y_a_dot
+        y_a_dot = start_rate_0 + half * vehicle_acceleration_0
+        increment_1 = theta_dot
+        increment_rate_1 = vehicle_acceleration_1
+        theta = start_1 + half * theta_dot
+        theta_dot = start_rate_1 + half * vehicle_acceleration_1
+        increment_2 = y_t1_dot
+        increment_rate_2 = vehicle_acceleration_2
+        y_t1 = start_2 + half * y_t1_dot
+        y_t1_dot = start_rate_2 + half * vehicle_acceleration_2
+        increment_3 = y_t2_dot
+        increment_rate_3 = vehicle_acceleration_3
+        y_t2 = start_3 + half * y_t2_dot
+        y_t2_dot = start_rate_3 + half * vehicle_acceleration_3
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        slope_1_0 = _splat(0.0)
+        slope_1_1 = _splat(0.0)
+        slope_1_2 = _splat(0.0)
+        slope_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        slope_2_0 = _splat(0.0)
+        slope_2_1 = _splat(0.0)
+        slope_2_2 = _splat(0.0)
+        slope_2_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 2, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
+            slope_1_0 = slope_1_0 + shapes[middle + 2, j] * position
+            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
+            slope_2_0 = slope_2_0 + shapes[middle + 3, j] * position
+            j = block + 1
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 2, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
+            slope_1_1 = slope_1_1 + shapes[middle + 2, j] * position
+            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
+            slope_2_1 = slope_2_1 + shapes[middle + 3, j] * position
+            j = block + 2
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 2, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
+            slope_1_2 = slope_1_2 + shapes[middle + 2, j] * position
+            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
+            slope_2_2 = slope_2_2 + shapes[middle + 3, j] * position
+            j = block + 3
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 2, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
+            slope_1_3 = slope_1_3 + shapes[middle + 2, j] * position
+            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
+            slope_2_3 = slope_2_3 + shapes[middle + 3, j] * position
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
+
+        for j in range(n_modes):
+            _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
+        u_dot = u_dot_mid
+        r_1 = road_mid_1
+        dr_1 = road_slope_mid_1
+        r_2 = road_mid_2
+        dr_2 = road_slope_mid_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
+
+        increment_0 += 2.0 * y_a_dot
+        increment_rate_0 += 2.0 * vehicle_acceleration_0
+        y_a = start_0 + half * y_a_dot
+        y_a_dot = start_rate_0 + half * vehicle_acceleration_0
+        increment_1 += 2.0 * theta_dot
+        increment_rate_1 += 2.0 * vehicle_acceleration_1
+        theta = start_1 + half * theta_dot
+        theta_dot = start_rate_1 + half * vehicle_acceleration_1
+        increment_2 += 2.0 * y_t1_dot
+        increment_rate_2 += 2.0 * vehicle_acceleration_2
+        y_t1 = start_2 + half * y_t1_dot
+        y_t1_dot = start_rate_2 + half * vehicle_acceleration_2
+        increment_3 += 2.0 * y_t2_dot
+        increment_rate_3 += 2.0 * vehicle_acceleration_3
+        y_t2 = start_3 + half * y_t2_dot
+        y_t2_dot = start_rate_3 + half * vehicle_acceleration_3
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        slope_1_0 = _splat(0.0)
+        slope_1_1 = _splat(0.0)
+        slope_1_2 = _splat(0.0)
+        slope_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        slope_2_0 = _splat(0.0)
+        slope_2_1 = _splat(0.0)
+        slope_2_2 = _splat(0.0)
+        slope_2_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
+            slope_1_0 = slope_1_0 + shapes[middle + 2, j] * position
+            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
+            slope_2_0 = slope_2_0 + shapes[middle + 3, j] * position
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
+            slope_1_1 = slope_1_1 + shapes[middle + 2, j] * position
+            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
+            slope_2_1 = slope_2_1 + shapes[middle + 3, j] * position
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
+            slope_1_2 = slope_1_2 + shapes[middle + 2, j] * position
+            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
+            slope_2_2 = slope_2_2 + shapes[middle + 3, j] * position
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
+            slope_1_3 = slope_1_3 + shapes[middle + 2, j] * position
+            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
+            slope_2_3 = slope_2_3 + shapes[middle + 3, j] * position
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
+
+        u_dot = u_dot_mid
+        r_1 = road_mid_1
+        dr_1 = road_slope_mid_1
+        r_2 = road_mid_2
+        dr_2 = road_slope_mid_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
+
+        increment_0 += 2.0 * y_a_dot
+        increment_rate_0 += 2.0 * vehicle_acceleration_0
+        y_a = start_0 + dt * y_a_dot
+        y_a_dot = start_rate_0 + dt * vehicle_acceleration_0
+        increment_1 += 2.0 * theta_dot
+        increment_rate_1 += 2.0 * vehicle_acceleration_1
+        theta = start_1 + dt * theta_dot
+        theta_dot = start_rate_1 + dt * vehicle_acceleration_1
+        increment_2 += 2.0 * y_t1_dot
+        increment_rate_2 += 2.0 * vehicle_acceleration_2
+        y_t1 = start_2 + dt * y_t1_dot
+        y_t1_dot = start_rate_2 + dt * vehicle_acceleration_2
+        increment_3 += 2.0 * y_t2_dot
+        increment_rate_3 += 2.0 * vehicle_acceleration_3
+        y_t2 = start_3 + dt * y_t2_dot
+        y_t2_dot = start_rate_3 + dt * vehicle_acceleration_3
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        slope_1_0 = _splat(0.0)
+        slope_1_1 = _splat(0.0)
+        slope_1_2 = _splat(0.0)
+        slope_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        slope_2_0 = _splat(0.0)
+        slope_2_1 = _splat(0.0)
+        slope_2_2 = _splat(0.0)
+        slope_2_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
+            slope_1_0 = slope_1_0 + shapes[final + 2, j] * position
+            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
+            slope_2_0 = slope_2_0 + shapes[final + 3, j] * position
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
+            slope_1_1 = slope_1_1 + shapes[final + 2, j] * position
+            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
+            slope_2_1 = slope_2_1 + shapes[final + 3, j] * position
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
+            slope_1_2 = slope_1_2 + shapes[final + 2, j] * position
+            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
+            slope_2_2 = slope_2_2 + shapes[final + 3, j] * position
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 2, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
+            slope_1_3 = slope_1_3 + shapes[final + 2, j] * position
+            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
+            slope_2_3 = slope_2_3 + shapes[final + 3, j] * position
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
+
+        u_dot = u_dot_end
+        r_1 = road_end_1
+        dr_1 = road_slope_end_1
+        r_2 = road_end_2
+        dr_2 = road_slope_end_2
+        term_0 = Lambda_1*c_t1
+        term_1 = Lambda_1*k_t1
+        term_2 = dr_1*u_dot
+        term_3 = slope_1*u_dot
+        term_4 = Lambda_2*c_t2
+        term_5 = Lambda_2*k_t2
+        term_6 = dr_2*u_dot
+        term_7 = slope_2*u_dot
+        term_8 = Lambda_1**2
+        term_9 = term_8*term_const_19
+        term_10 = Lambda_2**2
+        term_11 = term_10*term_const_22
+        vehicle_acceleration_0 = term_const_4*(c1*y_t1_dot + c2*y_t2_dot + k1*y_t1 + k2*y_t2 + term_const_0*theta + term_const_1*theta_dot + term_const_2*y_a + term_const_3*y_a_dot)
+        vehicle_acceleration_1 = term_const_11*(term_const_0*y_a + term_const_1*y_a_dot + term_const_10*y_t2_dot + term_const_5*theta + term_const_6*theta_dot + term_const_7*y_t1 + term_const_8*y_t1_dot + term_const_9*y_t2)
+        vehicle_acceleration_2 = term_const_14*(c1*y_a_dot + c_t1*term_2 + deflection_1*term_1 + k1*y_a + k_t1*r_1 + term_0*term_3 + term_0*velocity_1 + term_const_12*y_t1 + term_const_13*y_t1_dot + term_const_7*theta + term_const_8*theta_dot)
+        vehicle_acceleration_3 = term_const_17*(c2*y_a_dot + c_t2*term_6 + deflection_2*term_5 + k2*y_a + k_t2*r_2 + term_4*term_7 + term_4*velocity_2 + term_const_10*theta_dot + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_9*theta)
+        contact_load_1 = Lambda_1*r_1*term_const_18 + Lambda_1*term_2*term_const_19 + Lambda_1*term_const_20 + deflection_1*term_8*term_const_18 + term_0*y_t1_dot + term_1*y_t1 + term_3*term_9 + term_9*velocity_1
+        contact_load_2 = Lambda_2*r_2*term_const_21 + Lambda_2*term_6*term_const_22 + Lambda_2*term_const_23 + deflection_2*term_10*term_const_21 + term_11*term_7 + term_11*velocity_2 + term_4*y_t2_dot + term_5*y_t2
+
+        start_0 = start_0 + sixth * (increment_0 + y_a_dot)
+        start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
+        y_a = start_0
+        y_a_dot = start_rate_0
+        start_1 = start_1 + sixth * (increment_1 + theta_dot)
+        start_rate_1 = start_rate_1 + sixth * (increment_rate_1 + vehicle_acceleration_1)
+        theta = start_1
+        theta_dot = start_rate_1
+        start_2 = start_2 + sixth * (increment_2 + y_t1_dot)
+        start_rate_2 = start_rate_2 + sixth * (increment_rate_2 + vehicle_acceleration_2)
+        y_t1 = start_2
+        y_t1_dot = start_rate_2
+        start_3 = start_3 + sixth * (increment_3 + y_t2_dot)
+        start_rate_3 = start_rate_3 + sixth * (increment_rate_3 + vehicle_acceleration_3)
+        y_t2 = start_3
+        y_t2_dot = start_rate_3
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        slope_1_0 = _splat(0.0)
+        slope_1_1 = _splat(0.0)
+        slope_1_2 = _splat(0.0)
+        slope_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        slope_2_0 = _splat(0.0)
+        slope_2_1 = _splat(0.0)
+        slope_2_2 = _splat(0.0)
+        slope_2_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 2, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
+            slope_1_0 = slope_1_0 + shapes[final + 2, j] * position
+            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
+            slope_2_0 = slope_2_0 + shapes[final + 3, j] * position
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 2, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
+            slope_1_1 = slope_1_1 + shapes[final + 2, j] * position
+            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
+            slope_2_1 = slope_2_1 + shapes[final + 3, j] * position
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 2, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
+            slope_1_2 = slope_1_2 + shapes[final + 2, j] * position
+            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
+            slope_2_2 = slope_2_2 + shapes[final + 3, j] * position
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 2, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 3, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
+            slope_1_3 = slope_1_3 + shapes[final + 2, j] * position
+            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
+            slope_2_3 = slope_2_3 + shapes[final + 3, j] * position
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
+
+        bad = False
+        for c in range(CASES):
+            bad = bad | (not (abs(_lane(start_0, c)) <= limits[c, 0]))
+            bad = bad | (not (abs(_lane(start_rate_0, c)) <= limits[c, nq + 0]))
+            bad = bad | (not (abs(_lane(start_1, c)) <= limits[c, 1]))
+            bad = bad | (not (abs(_lane(start_rate_1, c)) <= limits[c, nq + 1]))
+            bad = bad | (not (abs(_lane(start_2, c)) <= limits[c, 2]))
+            bad = bad | (not (abs(_lane(start_rate_2, c)) <= limits[c, nq + 2]))
+            bad = bad | (not (abs(_lane(start_3, c)) <= limits[c, 3]))
+            bad = bad | (not (abs(_lane(start_rate_3, c)) <= limits[c, nq + 3]))
+            for j in range(n_modes):
+                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
+                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
+        if bad:
+            return s + 1
+        first, final = final, first
+    return -1
+
+
 # --- many crossings per call (vbi sweep): metrics only, no histories ----------------
 
 #: RK4 steps per call of rk4 inside crossing_metrics (rows of its history buffers)
@@ -1914,40 +2898,41 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     Returns -1, or the index of the first step whose state is not finite (metrics nan), or
     -2 (too many tyre switches).
     """
-    n = state0.shape[0]
+    n = state0.shape[-1]
     nq = n // 2
     n_modes = nq - N_VEHICLE
     n_steps = time.shape[0] - 1
     n_weighted = weighted.shape[0]
     n_sections = sos.shape[1]
     n_probes = probes.shape[0]
-    n_all = int(bridge[1])
     window = min(WINDOW_STEPS, n_steps)
-    states = numpy.empty((window + 1, n))
-    accelerations = numpy.empty((window + 1, nq))
-    forces = numpy.empty((window + 1, 2))
+    states = numpy.empty((window + 1, 1 * n))
+    accelerations = numpy.empty((window + 1, 1 * nq))
+    forces = numpy.empty((window + 1, 1 * 2))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics
-    peak = numpy.zeros(N_VEHICLE)
-    square = numpy.zeros(N_VEHICLE)
-    filter_state = numpy.zeros((n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros(n_weighted)
-    weighted_fourth = numpy.zeros(n_weighted)
-    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    # running metrics, a row per case
+    peak = numpy.zeros((1, N_VEHICLE))
+    square = numpy.zeros((1, N_VEHICLE))
+    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((1, n_weighted))
+    weighted_fourth = numpy.zeros((1, n_weighted))
+    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros(n_probes)
-    static_peak = numpy.zeros(n_probes)
-    if with_static:
+    deflection_peak = numpy.zeros((1, n_probes))
+    static_peak = numpy.zeros((1, n_probes))
+    for c in range(1):
+        if not with_static:
+            continue
         # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
         smooth = numpy.zeros(6)
         smooth[1] = 1.0
         static = numpy.empty(2)
         outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
                 numpy.ones(N_CONTACTS), static)
-        static_peaks(time, params, bridge, probes, static, static_peak)
+        static_peaks(time, params, bridge, probes, static, static_peak[c])
     x = state0.copy()
     start = 0
     while True:
@@ -1968,28 +2953,29 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for r in range(m + 1 if last else m):
-            for j in range(N_VEHICLE):
-                a_j = accelerations[r, j]
-                peak[j] = max(peak[j], abs(a_j))
-                square[j] += a_j * a_j
-            for w in range(n_weighted):
-                x_cur = accelerations[r, weighted[w]]
-                for s in range(n_sections):
-                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
-                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                             + filter_state[w, s, 1])
-                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                    x_cur = x_new
-                weighted_square[w] += x_cur * x_cur
-                weighted_fourth[w] += x_cur ** 4
-            for k in range(N_CONTACTS):
-                lowest[k] = min(lowest[k], forces[r, k])
-            for o in range(n_probes):
-                y = 0.0
-                for j in range(n_modes):
-                    y += probes[o, j] * states[r, N_VEHICLE + j]
-                deflection_peak[o] = max(deflection_peak[o], abs(y))
+        for c in range(1):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, 1 * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, 1 * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
         if last:
             break
         for i in range(n):
@@ -1999,28 +2985,30 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
         if contact[k] == 0.0:  # still off the road at the end
             airborne_time[k] += time[n_steps] - left_road[k]
     samples = n_steps + 1
-    i = 0
-    for j in range(N_VEHICLE):
-        metrics[i] = peak[j]
-        i += 1
-    for j in range(N_VEHICLE):
-        metrics[i] = numpy.sqrt(square[j] / samples)
-        i += 1
-    for w in range(n_weighted):
-        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
-        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
-        i += 2
-    for k in range(N_CONTACTS):
-        metrics[i] = lowest[k]
-        metrics[i + N_CONTACTS] = lift_offs[k]
-        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
-        i += 1
-    i += 2 * N_CONTACTS
-    for o in range(n_probes):
-        metrics[i] = deflection_peak[o]
-        if with_static:
-            metrics[i + 1] = static_peak[o]
-        i += 2
+    for c in range(1):
+        out = metrics
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static:
+                out[i + 1] = static_peak[c, o]
+            i += 2
     return -1
 
 
@@ -2030,33 +3018,34 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     """crossing_metrics with every tyre on the road (not unilateral): the same numbers,
     through rk4_bonded alone (what rk4 runs then), so rk4's general loop for flying tyres
     and kernel.outputs are not compiled for it (vbi.batch calls it for bonded cases)."""
-    n = state0.shape[0]
+    n = state0.shape[-1]
     nq = n // 2
     n_modes = nq - N_VEHICLE
     n_steps = time.shape[0] - 1
     n_weighted = weighted.shape[0]
     n_sections = sos.shape[1]
     n_probes = probes.shape[0]
-    n_all = int(bridge[1])
     window = min(WINDOW_STEPS, n_steps)
-    states = numpy.empty((window + 1, n))
-    accelerations = numpy.empty((window + 1, nq))
-    forces = numpy.empty((window + 1, 2))
+    states = numpy.empty((window + 1, 1 * n))
+    accelerations = numpy.empty((window + 1, 1 * nq))
+    forces = numpy.empty((window + 1, 1 * 2))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics
-    peak = numpy.zeros(N_VEHICLE)
-    square = numpy.zeros(N_VEHICLE)
-    filter_state = numpy.zeros((n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros(n_weighted)
-    weighted_fourth = numpy.zeros(n_weighted)
-    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    # running metrics, a row per case
+    peak = numpy.zeros((1, N_VEHICLE))
+    square = numpy.zeros((1, N_VEHICLE))
+    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((1, n_weighted))
+    weighted_fourth = numpy.zeros((1, n_weighted))
+    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros(n_probes)
-    static_peak = numpy.zeros(n_probes)
-    if with_static:
+    deflection_peak = numpy.zeros((1, n_probes))
+    static_peak = numpy.zeros((1, n_probes))
+    for c in range(1):
+        if not with_static:
+            continue
         # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
         smooth = numpy.zeros(6)
         smooth[1] = 1.0
@@ -2069,7 +3058,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                    numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
                    numpy.empty((2, N_VEHICLE)), rest)
         static = rest[0]
-        static_peaks(time, params, bridge, probes, static, static_peak)
+        static_peaks(time, params, bridge, probes, static, static_peak[c])
     x = state0.copy()
     start = 0
     while True:
@@ -2090,28 +3079,29 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for r in range(m + 1 if last else m):
-            for j in range(N_VEHICLE):
-                a_j = accelerations[r, j]
-                peak[j] = max(peak[j], abs(a_j))
-                square[j] += a_j * a_j
-            for w in range(n_weighted):
-                x_cur = accelerations[r, weighted[w]]
-                for s in range(n_sections):
-                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
-                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                             + filter_state[w, s, 1])
-                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                    x_cur = x_new
-                weighted_square[w] += x_cur * x_cur
-                weighted_fourth[w] += x_cur ** 4
-            for k in range(N_CONTACTS):
-                lowest[k] = min(lowest[k], forces[r, k])
-            for o in range(n_probes):
-                y = 0.0
-                for j in range(n_modes):
-                    y += probes[o, j] * states[r, N_VEHICLE + j]
-                deflection_peak[o] = max(deflection_peak[o], abs(y))
+        for c in range(1):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, 1 * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, 1 * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
         if last:
             break
         for i in range(n):
@@ -2121,28 +3111,162 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
         if contact[k] == 0.0:  # still off the road at the end
             airborne_time[k] += time[n_steps] - left_road[k]
     samples = n_steps + 1
-    i = 0
-    for j in range(N_VEHICLE):
-        metrics[i] = peak[j]
-        i += 1
-    for j in range(N_VEHICLE):
-        metrics[i] = numpy.sqrt(square[j] / samples)
-        i += 1
-    for w in range(n_weighted):
-        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
-        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
-        i += 2
+    for c in range(1):
+        out = metrics
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static:
+                out[i + 1] = static_peak[c, o]
+            i += 2
+    return -1
+
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
+def crossing_metrics_bonded_cases(time, state0, params, bridges, probes, road, limits, sos,
+                                  fs_hz, weighted, with_static, metrics):
+    """crossing_metrics_bonded of CASES cases at once through rk4_bonded_cases (the cases
+    and arrays as there: state0, params, bridges, road and limits a row per case; the grid,
+    the output points' shapes probes, the weighting sos and fs_hz shared); metrics[c] and
+    with_static[c] case c's. Each case's metrics are crossing_metrics_bonded's bit for
+    bit. Returns -1, or (metrics nan) 1 + the first step after which any case's state
+    left its limits: the caller then integrates the cases one by one."""
+    n = state0.shape[-1]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    n_steps = time.shape[0] - 1
+    n_weighted = weighted.shape[0]
+    n_sections = sos.shape[1]
+    n_probes = probes.shape[0]
+    bridge = bridges[0]
+    window = min(WINDOW_STEPS, n_steps)
+    states = numpy.empty((window + 1, CASES * n))
+    accelerations = numpy.empty((window + 1, CASES * nq))
+    forces = numpy.empty((window + 1, CASES * 2))
+    events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
+    contact = numpy.ones(N_CONTACTS)
+    # running metrics, a row per case
+    peak = numpy.zeros((CASES, N_VEHICLE))
+    square = numpy.zeros((CASES, N_VEHICLE))
+    filter_state = numpy.zeros((CASES, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((CASES, n_weighted))
+    weighted_fourth = numpy.zeros((CASES, n_weighted))
+    lowest = numpy.full((CASES, N_CONTACTS), numpy.inf)
+    lift_offs = numpy.zeros(N_CONTACTS)
+    airborne_time = numpy.zeros(N_CONTACTS)
+    left_road = numpy.zeros(N_CONTACTS)
+    deflection_peak = numpy.zeros((CASES, n_probes))
+    static_peak = numpy.zeros((CASES, n_probes))
+    for c in range(CASES):
+        if not with_static[c]:
+            continue
+        # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
+        smooth = numpy.zeros(6)
+        smooth[1] = 1.0
+        # (X = 0 on the road alone, no modes: a zero-length step of rk4_bonded, as
+        # Crossing.static_contact_forces)
+        alone = numpy.zeros(HEADER)
+        alone[0] = bridge[0]
+        rest = numpy.zeros((2, 2))
+        rk4_bonded(numpy.zeros(2), numpy.zeros(2 * N_VEHICLE), params[c], alone, smooth,
+                   numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
+                   numpy.empty((2, N_VEHICLE)), rest)
+        static = rest[0]
+        static_peaks(time, params[c], bridges[c], probes, static, static_peak[c])
+    x = state0.copy()
+    start = 0
+    while True:
+        m = min(window, n_steps - start)
+        last = start + m == n_steps
+        events[:, 0] = numpy.nan
+        failed = rk4_bonded_cases(time[start:start + m + 1], x, params, bridges, road, limits,
+                                  states[:m + 1], accelerations[:m + 1], forces[:m + 1])
+        if failed != -1:
+            metrics[:] = numpy.nan
+            return failed if failed < 0 else start + failed
+        for e in range(WINDOW_EVENTS):
+            if not numpy.isfinite(events[e, 0]):
+                break
+            k = int(events[e, 1])
+            if events[e, 2] < 0.0:
+                lift_offs[k] += 1.0
+                left_road[k] = events[e, 0]
+            else:
+                airborne_time[k] += events[e, 0] - left_road[k]
+        for c in range(CASES):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, CASES * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, CASES * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, CASES * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, CASES * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
+        if last:
+            break
+        for c in range(CASES):
+            for i in range(n):
+                x[c, i] = states[m, CASES * i + c]
+        start += m
     for k in range(N_CONTACTS):
-        metrics[i] = lowest[k]
-        metrics[i + N_CONTACTS] = lift_offs[k]
-        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
-        i += 1
-    i += 2 * N_CONTACTS
-    for o in range(n_probes):
-        metrics[i] = deflection_peak[o]
-        if with_static:
-            metrics[i + 1] = static_peak[o]
-        i += 2
+        if contact[k] == 0.0:  # still off the road at the end
+            airborne_time[k] += time[n_steps] - left_road[k]
+    samples = n_steps + 1
+    for c in range(CASES):
+        out = metrics[c]
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static[c]:
+                out[i + 1] = static_peak[c, o]
+            i += 2
     return -1
 
 

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=86189fac645cc9d3227d207d4a7813e3e3a4002bdef5ec92c906cf8b30202c58
+# vbi-generated: sha256=9f96e8fd31ca8afa1cc71925f1119ba74847d087589fbb317b1ef82eba1c5e07
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "86189fac645cc9d3227d207d4a7813e3e3a4002bdef5ec92c906cf8b30202c58"
+INPUT_HASH = "9f96e8fd31ca8afa1cc71925f1119ba74847d087589fbb317b1ef82eba1c5e07"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -925,40 +925,41 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     Returns -1, or the index of the first step whose state is not finite (metrics nan), or
     -2 (too many tyre switches).
     """
-    n = state0.shape[0]
+    n = state0.shape[-1]
     nq = n // 2
     n_modes = nq - N_VEHICLE
     n_steps = time.shape[0] - 1
     n_weighted = weighted.shape[0]
     n_sections = sos.shape[1]
     n_probes = probes.shape[0]
-    n_all = int(bridge[1])
     window = min(WINDOW_STEPS, n_steps)
-    states = numpy.empty((window + 1, n))
-    accelerations = numpy.empty((window + 1, nq))
-    forces = numpy.empty((window + 1, 1))
+    states = numpy.empty((window + 1, 1 * n))
+    accelerations = numpy.empty((window + 1, 1 * nq))
+    forces = numpy.empty((window + 1, 1 * 1))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics
-    peak = numpy.zeros(N_VEHICLE)
-    square = numpy.zeros(N_VEHICLE)
-    filter_state = numpy.zeros((n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros(n_weighted)
-    weighted_fourth = numpy.zeros(n_weighted)
-    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    # running metrics, a row per case
+    peak = numpy.zeros((1, N_VEHICLE))
+    square = numpy.zeros((1, N_VEHICLE))
+    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((1, n_weighted))
+    weighted_fourth = numpy.zeros((1, n_weighted))
+    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros(n_probes)
-    static_peak = numpy.zeros(n_probes)
-    if with_static:
+    deflection_peak = numpy.zeros((1, n_probes))
+    static_peak = numpy.zeros((1, n_probes))
+    for c in range(1):
+        if not with_static:
+            continue
         # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
         smooth = numpy.zeros(6)
         smooth[1] = 1.0
         static = numpy.empty(1)
         outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
                 numpy.ones(N_CONTACTS), static)
-        static_peaks(time, params, bridge, probes, static, static_peak)
+        static_peaks(time, params, bridge, probes, static, static_peak[c])
     x = state0.copy()
     start = 0
     while True:
@@ -979,28 +980,29 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for r in range(m + 1 if last else m):
-            for j in range(N_VEHICLE):
-                a_j = accelerations[r, j]
-                peak[j] = max(peak[j], abs(a_j))
-                square[j] += a_j * a_j
-            for w in range(n_weighted):
-                x_cur = accelerations[r, weighted[w]]
-                for s in range(n_sections):
-                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
-                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                             + filter_state[w, s, 1])
-                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                    x_cur = x_new
-                weighted_square[w] += x_cur * x_cur
-                weighted_fourth[w] += x_cur ** 4
-            for k in range(N_CONTACTS):
-                lowest[k] = min(lowest[k], forces[r, k])
-            for o in range(n_probes):
-                y = 0.0
-                for j in range(n_modes):
-                    y += probes[o, j] * states[r, N_VEHICLE + j]
-                deflection_peak[o] = max(deflection_peak[o], abs(y))
+        for c in range(1):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, 1 * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, 1 * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
         if last:
             break
         for i in range(n):
@@ -1010,28 +1012,30 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
         if contact[k] == 0.0:  # still off the road at the end
             airborne_time[k] += time[n_steps] - left_road[k]
     samples = n_steps + 1
-    i = 0
-    for j in range(N_VEHICLE):
-        metrics[i] = peak[j]
-        i += 1
-    for j in range(N_VEHICLE):
-        metrics[i] = numpy.sqrt(square[j] / samples)
-        i += 1
-    for w in range(n_weighted):
-        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
-        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
-        i += 2
-    for k in range(N_CONTACTS):
-        metrics[i] = lowest[k]
-        metrics[i + N_CONTACTS] = lift_offs[k]
-        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
-        i += 1
-    i += 2 * N_CONTACTS
-    for o in range(n_probes):
-        metrics[i] = deflection_peak[o]
-        if with_static:
-            metrics[i + 1] = static_peak[o]
-        i += 2
+    for c in range(1):
+        out = metrics
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static:
+                out[i + 1] = static_peak[c, o]
+            i += 2
     return -1
 
 

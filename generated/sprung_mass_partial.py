@@ -1,4 +1,4 @@
-# vbi-generated: sha256=8d387ac4ecd5275ea471699fc6d5ad075207b32ed198d5363e5e87cf69e03800
+# vbi-generated: sha256=271e4261855a47a9710ff1fee74b620d1fe892c00d77e3aa7534ce5eef24301e
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "8d387ac4ecd5275ea471699fc6d5ad075207b32ed198d5363e5e87cf69e03800"
+INPUT_HASH = "271e4261855a47a9710ff1fee74b620d1fe892c00d77e3aa7534ce5eef24301e"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -889,7 +889,9 @@ def _lanes_binary(name):
 
 
 for _operator, _instruction in ((operator.add, "fadd"), (operator.sub, "fsub"),
-                                (operator.mul, "fmul"), (operator.truediv, "fdiv")):
+                                (operator.mul, "fmul"), (operator.truediv, "fdiv"),
+                                (operator.iadd, "fadd"), (operator.isub, "fsub"),
+                                (operator.imul, "fmul"), (operator.itruediv, "fdiv")):
     @infer_global(_operator)
     class _LanesBinary(AbstractTemplate):
         def generic(self, args, kws):
@@ -1382,6 +1384,584 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     return -1
 
 
+
+
+#: cases integrated at once by rk4_bonded_cases, one per lane of a Lanes value
+CASES = LANES
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _road_cases(road, x):
+    """road_at of CASES road tables at one x, as Lanes: road[:, c] is case c's table, the
+    tables of one length, start x0 and step h (the nodes' heights and slopes differ). The
+    same operations as road_at, lane by lane, the node and weights found once."""
+    x0 = road[0, 0]
+    h = road[1, 0]
+    n_points = (road.shape[0] - 2) // 2
+    s = min(max((x - x0) / h, 0.0), n_points - 1.0)
+    j = min(int(s), n_points - 2)
+    tau = s - j
+    r0 = _load2(road, 2 + 2 * j, 0)
+    d0 = _load2(road, 3 + 2 * j, 0) * h
+    r1 = _load2(road, 4 + 2 * j, 0)
+    d1 = _load2(road, 5 + 2 * j, 0) * h
+    tau2 = tau * tau
+    tau3 = tau2 * tau
+    height = ((2.0 * tau3 - 3.0 * tau2 + 1.0) * r0 + (tau3 - 2.0 * tau2 + tau) * d0
+              + (-2.0 * tau3 + 3.0 * tau2) * r1 + (tau3 - tau2) * d1)
+    slope = ((6.0 * tau2 - 6.0 * tau) * r0 + (3.0 * tau2 - 4.0 * tau + 1.0) * d0
+             + (6.0 * tau - 6.0 * tau2) * r1 + (3.0 * tau2 - 2.0 * tau) * d1) / h
+    return height, slope
+#: the parameters rk4_bonded_cases takes from its first case (the motion and the contacts'
+#: positions: equal in the cases of one call); the others are a lane each
+SHARED_PARAMETERS = ("a", "u0", "v", )
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accelerations,
+                     outputs):
+    """rk4_bonded for CASES cases at once, case l in lane l of every Lanes value: each
+    case's states, accelerations and outputs are rk4_bonded's, bit for bit (every
+    operation is the same IEEE one, lane by lane; the contact sums are added in
+    rk4_bonded's order). The cases share the time grid, the SHARED_PARAMETERS (their
+    contacts are where case 0's are) and the bridge's mode shapes (bridges[l]: the same
+    array but for omega^2 and damping); each has its own parameters params[l], initial
+    state state0[l], road table road[:, l] (the tables of one length, start and step: the
+    cases' tables side by side) and limits[l]. Histories: states[s, CASES * i + l] is
+    state i of case l at time[s]; accelerations and outputs the same. Vectorised across
+    the cases:
+    one case's loop is a chain of dependent operations that leaves most of the machine's
+    vector width and pipelines idle. Returns -1, or 1 + the first step after which any
+    case's state left its limits (the caller integrates those cases one by one)."""
+    n = state0.shape[1]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    bridge = bridges[0]
+    constants_0 = _constants(params[0])
+    constants_1 = _constants(params[1])
+    constants_2 = _constants(params[2])
+    constants_3 = _constants(params[3])
+    u0 = constants_0[0]
+    v = constants_0[1]
+    a = constants_0[2]
+    m_v = _lanes(constants_0[3], constants_1[3], constants_2[3], constants_3[3])
+    k_v = _lanes(constants_0[4], constants_1[4], constants_2[4], constants_3[4])
+    c_v = _lanes(constants_0[5], constants_1[5], constants_2[5], constants_3[5])
+    g = _lanes(constants_0[6], constants_1[6], constants_2[6], constants_3[6])
+    term_const_0 = _lanes(constants_0[7], constants_1[7], constants_2[7], constants_3[7])
+    term_const_1 = _lanes(constants_0[8], constants_1[8], constants_2[8], constants_3[8])
+    term_const_2 = _lanes(constants_0[9], constants_1[9], constants_2[9], constants_3[9])
+    term_const_3 = _lanes(constants_0[10], constants_1[10], constants_2[10], constants_3[10])
+    lift_term_const_0 = _lanes(constants_0[11], constants_1[11], constants_2[11], constants_3[11])
+    lift_term_const_1 = _lanes(constants_0[12], constants_1[12], constants_2[12], constants_3[12])
+    lift_term_const_2 = _lanes(constants_0[13], constants_1[13], constants_2[13], constants_3[13])
+    lift_term_const_3 = _lanes(constants_0[14], constants_1[14], constants_2[14], constants_3[14])
+    lift_term_const_4 = _lanes(constants_0[15], constants_1[15], constants_2[15], constants_3[15])
+    out_term_const_0 = _lanes(constants_0[16], constants_1[16], constants_2[16], constants_3[16])
+    out_term_const_1 = _lanes(constants_0[17], constants_1[17], constants_2[17], constants_3[17])
+    out_term_const_2 = _lanes(constants_0[18], constants_1[18], constants_2[18], constants_3[18])
+    L = bridge[0]
+    n_all = int(bridge[1])
+    sine = bridge[2] == 0.0
+    npad = (n_modes + LANES - 1) // LANES * LANES
+    # per mode and case (row j, column l), padded to npad modes with zeros: as rk4_bonded
+    omega2 = numpy.zeros((npad, CASES))
+    damping = numpy.zeros((npad, CASES))
+    xq = numpy.zeros((npad, CASES))
+    xqd = numpy.zeros((npad, CASES))
+    zq = numpy.zeros((npad, CASES))
+    zqd = numpy.zeros((npad, CASES))
+    increment_q = numpy.zeros((npad, CASES))
+    increment_qd = numpy.zeros((npad, CASES))
+    qdd = numpy.zeros((npad, CASES))
+    scale = numpy.zeros(npad)
+    dscale = numpy.zeros(npad)
+    for j in range(n_modes):
+        for c in range(CASES):
+            omega2[j, c] = bridges[c, HEADER + j]
+            damping[j, c] = bridges[c, HEADER + n_all + j]
+            xq[j, c] = state0[c, N_VEHICLE + j]
+            xqd[j, c] = state0[c, nq + N_VEHICLE + j]
+        scale[j] = bridge[3]
+        dscale[j] = bridge[3] * (j + 1) * numpy.pi / L
+    # the mode shapes at the contacts (shared by the cases), as rk4_bonded
+    shapes = numpy.zeros((6 * N_CONTACTS, npad))
+    first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
+    rotation = numpy.empty((N_CONTACTS, 2))
+    positions = numpy.empty(2 * N_CONTACTS)
+    rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((0) - (0)) / L)
+    start_0 = _lanes(state0[0, 0], state0[1, 0], state0[2, 0], state0[3, 0])
+    start_rate_0 = _lanes(state0[0, nq + 0], state0[1, nq + 0], state0[2, nq + 0], state0[3, nq + 0])
+    y_v = start_0
+    y_v_dot = start_rate_0
+    t = time[0]
+    u = u0 + v * t + 0.5 * a * t * t
+    if sine:
+        _sine_blocks(u + 0, u + 0, bridge, scale, dscale, rotation, shapes, first, first)
+    else:
+        positions[0] = u + 0
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
+    road_end_1, road_slope_end_1 = _road_cases(road, u + 0)
+
+    xi = u + 0
+    Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_1 = 1.0
+    deflection_1_0 = _splat(0.0)
+    deflection_1_1 = _splat(0.0)
+    deflection_1_2 = _splat(0.0)
+    deflection_1_3 = _splat(0.0)
+    velocity_1_0 = _splat(0.0)
+    velocity_1_1 = _splat(0.0)
+    velocity_1_2 = _splat(0.0)
+    velocity_1_3 = _splat(0.0)
+    for block in range(0, npad, LANES):
+        j = block + 0
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
+        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
+        j = block + 1
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
+        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
+        j = block + 2
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
+        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
+        j = block + 3
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
+        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
+    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+    u_ddot = a
+    n_steps = time.shape[0] - 1
+    for s in range(n_steps + 1):
+        t = time[s]
+        _store2(states, s, CASES * 0, start_0)
+        _store2(states, s, CASES * (nq + 0), start_rate_0)
+        for j in range(n_modes):
+            _store2(states, s, CASES * (N_VEHICLE + j), _load2(xq, j, 0))
+            _store2(states, s, CASES * (nq + N_VEHICLE + j), _load2(xqd, j, 0))
+        road_start_1 = road_end_1
+        road_slope_start_1 = road_slope_end_1
+        u_dot_start = v + a * t
+        if s < n_steps:
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            xi = u_mid + 0
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = _road_cases(road, xi)
+
+            road_end_1, road_slope_end_1 = _road_cases(road, u_end + 0)
+
+            if sine:
+                _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                positions[0] = u_mid + 0
+                positions[1] = u_end + 0
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
+        u_dot = u_dot_start
+        r_1 = road_start_1
+        dr_1 = road_slope_start_1
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        _store2(accelerations, s, CASES * 0, vehicle_acceleration_0)
+        # outputs at time[s]
+        _store2(outputs, s, CASES * 0, gamma_1 * _splat(1.0) * (Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + out_term_const_0*y_v + out_term_const_1*y_v_dot + out_term_const_2))
+
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = _load2(xq, j, 0)
+                q_i_dot = _load2(xqd, j, 0)
+                omega2_i = _load2(omega2, j, 0)
+                damping_i = _load2(damping, j, 0)
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 1, j]
+                _store2(accelerations, s, CASES * (N_VEHICLE + j), contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i)
+            break
+        increment_0 = y_v_dot
+        increment_rate_0 = vehicle_acceleration_0
+        y_v = start_0 + half * y_v_dot
+        y_v_dot = start_rate_0 + half * vehicle_acceleration_0
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
+            j = block + 1
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
+            j = block + 2
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
+            j = block + 3
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+
+        for j in range(n_modes):
+            _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
+        u_dot = u_dot_mid
+        r_1 = road_mid_1
+        dr_1 = road_slope_mid_1
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+
+        increment_0 += 2.0 * y_v_dot
+        increment_rate_0 += 2.0 * vehicle_acceleration_0
+        y_v = start_0 + half * y_v_dot
+        y_v_dot = start_rate_0 + half * vehicle_acceleration_0
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+
+        u_dot = u_dot_mid
+        r_1 = road_mid_1
+        dr_1 = road_slope_mid_1
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+
+        increment_0 += 2.0 * y_v_dot
+        increment_rate_0 += 2.0 * vehicle_acceleration_0
+        y_v = start_0 + dt * y_v_dot
+        y_v_dot = start_rate_0 + dt * vehicle_acceleration_0
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+
+        u_dot = u_dot_end
+        r_1 = road_end_1
+        dr_1 = road_slope_end_1
+        term_0 = Lambda_1*c_v
+        term_1 = Lambda_1*k_v
+        term_2 = dr_1*u_dot
+        term_3 = Lambda_1**2
+        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
+        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+
+        start_0 = start_0 + sixth * (increment_0 + y_v_dot)
+        start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
+        y_v = start_0
+        y_v_dot = start_rate_0
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 1, j]
+            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+
+        bad = False
+        for c in range(CASES):
+            bad = bad | (not (abs(_lane(start_0, c)) <= limits[c, 0]))
+            bad = bad | (not (abs(_lane(start_rate_0, c)) <= limits[c, nq + 0]))
+            for j in range(n_modes):
+                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
+                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
+        if bad:
+            return s + 1
+        first, final = final, first
+    return -1
+
+
 # --- many crossings per call (vbi sweep): metrics only, no histories ----------------
 
 #: RK4 steps per call of rk4 inside crossing_metrics (rows of its history buffers)
@@ -1479,40 +2059,41 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     Returns -1, or the index of the first step whose state is not finite (metrics nan), or
     -2 (too many tyre switches).
     """
-    n = state0.shape[0]
+    n = state0.shape[-1]
     nq = n // 2
     n_modes = nq - N_VEHICLE
     n_steps = time.shape[0] - 1
     n_weighted = weighted.shape[0]
     n_sections = sos.shape[1]
     n_probes = probes.shape[0]
-    n_all = int(bridge[1])
     window = min(WINDOW_STEPS, n_steps)
-    states = numpy.empty((window + 1, n))
-    accelerations = numpy.empty((window + 1, nq))
-    forces = numpy.empty((window + 1, 1))
+    states = numpy.empty((window + 1, 1 * n))
+    accelerations = numpy.empty((window + 1, 1 * nq))
+    forces = numpy.empty((window + 1, 1 * 1))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics
-    peak = numpy.zeros(N_VEHICLE)
-    square = numpy.zeros(N_VEHICLE)
-    filter_state = numpy.zeros((n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros(n_weighted)
-    weighted_fourth = numpy.zeros(n_weighted)
-    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    # running metrics, a row per case
+    peak = numpy.zeros((1, N_VEHICLE))
+    square = numpy.zeros((1, N_VEHICLE))
+    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((1, n_weighted))
+    weighted_fourth = numpy.zeros((1, n_weighted))
+    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros(n_probes)
-    static_peak = numpy.zeros(n_probes)
-    if with_static:
+    deflection_peak = numpy.zeros((1, n_probes))
+    static_peak = numpy.zeros((1, n_probes))
+    for c in range(1):
+        if not with_static:
+            continue
         # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
         smooth = numpy.zeros(6)
         smooth[1] = 1.0
         static = numpy.empty(1)
         outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
                 numpy.ones(N_CONTACTS), static)
-        static_peaks(time, params, bridge, probes, static, static_peak)
+        static_peaks(time, params, bridge, probes, static, static_peak[c])
     x = state0.copy()
     start = 0
     while True:
@@ -1533,28 +2114,29 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for r in range(m + 1 if last else m):
-            for j in range(N_VEHICLE):
-                a_j = accelerations[r, j]
-                peak[j] = max(peak[j], abs(a_j))
-                square[j] += a_j * a_j
-            for w in range(n_weighted):
-                x_cur = accelerations[r, weighted[w]]
-                for s in range(n_sections):
-                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
-                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                             + filter_state[w, s, 1])
-                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                    x_cur = x_new
-                weighted_square[w] += x_cur * x_cur
-                weighted_fourth[w] += x_cur ** 4
-            for k in range(N_CONTACTS):
-                lowest[k] = min(lowest[k], forces[r, k])
-            for o in range(n_probes):
-                y = 0.0
-                for j in range(n_modes):
-                    y += probes[o, j] * states[r, N_VEHICLE + j]
-                deflection_peak[o] = max(deflection_peak[o], abs(y))
+        for c in range(1):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, 1 * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, 1 * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
         if last:
             break
         for i in range(n):
@@ -1564,28 +2146,30 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
         if contact[k] == 0.0:  # still off the road at the end
             airborne_time[k] += time[n_steps] - left_road[k]
     samples = n_steps + 1
-    i = 0
-    for j in range(N_VEHICLE):
-        metrics[i] = peak[j]
-        i += 1
-    for j in range(N_VEHICLE):
-        metrics[i] = numpy.sqrt(square[j] / samples)
-        i += 1
-    for w in range(n_weighted):
-        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
-        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
-        i += 2
-    for k in range(N_CONTACTS):
-        metrics[i] = lowest[k]
-        metrics[i + N_CONTACTS] = lift_offs[k]
-        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
-        i += 1
-    i += 2 * N_CONTACTS
-    for o in range(n_probes):
-        metrics[i] = deflection_peak[o]
-        if with_static:
-            metrics[i + 1] = static_peak[o]
-        i += 2
+    for c in range(1):
+        out = metrics
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static:
+                out[i + 1] = static_peak[c, o]
+            i += 2
     return -1
 
 
@@ -1595,33 +2179,34 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     """crossing_metrics with every tyre on the road (not unilateral): the same numbers,
     through rk4_bonded alone (what rk4 runs then), so rk4's general loop for flying tyres
     and kernel.outputs are not compiled for it (vbi.batch calls it for bonded cases)."""
-    n = state0.shape[0]
+    n = state0.shape[-1]
     nq = n // 2
     n_modes = nq - N_VEHICLE
     n_steps = time.shape[0] - 1
     n_weighted = weighted.shape[0]
     n_sections = sos.shape[1]
     n_probes = probes.shape[0]
-    n_all = int(bridge[1])
     window = min(WINDOW_STEPS, n_steps)
-    states = numpy.empty((window + 1, n))
-    accelerations = numpy.empty((window + 1, nq))
-    forces = numpy.empty((window + 1, 1))
+    states = numpy.empty((window + 1, 1 * n))
+    accelerations = numpy.empty((window + 1, 1 * nq))
+    forces = numpy.empty((window + 1, 1 * 1))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics
-    peak = numpy.zeros(N_VEHICLE)
-    square = numpy.zeros(N_VEHICLE)
-    filter_state = numpy.zeros((n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros(n_weighted)
-    weighted_fourth = numpy.zeros(n_weighted)
-    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    # running metrics, a row per case
+    peak = numpy.zeros((1, N_VEHICLE))
+    square = numpy.zeros((1, N_VEHICLE))
+    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((1, n_weighted))
+    weighted_fourth = numpy.zeros((1, n_weighted))
+    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros(n_probes)
-    static_peak = numpy.zeros(n_probes)
-    if with_static:
+    deflection_peak = numpy.zeros((1, n_probes))
+    static_peak = numpy.zeros((1, n_probes))
+    for c in range(1):
+        if not with_static:
+            continue
         # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
         smooth = numpy.zeros(6)
         smooth[1] = 1.0
@@ -1634,7 +2219,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                    numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
                    numpy.empty((2, N_VEHICLE)), rest)
         static = rest[0]
-        static_peaks(time, params, bridge, probes, static, static_peak)
+        static_peaks(time, params, bridge, probes, static, static_peak[c])
     x = state0.copy()
     start = 0
     while True:
@@ -1655,28 +2240,29 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for r in range(m + 1 if last else m):
-            for j in range(N_VEHICLE):
-                a_j = accelerations[r, j]
-                peak[j] = max(peak[j], abs(a_j))
-                square[j] += a_j * a_j
-            for w in range(n_weighted):
-                x_cur = accelerations[r, weighted[w]]
-                for s in range(n_sections):
-                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
-                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                             + filter_state[w, s, 1])
-                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                    x_cur = x_new
-                weighted_square[w] += x_cur * x_cur
-                weighted_fourth[w] += x_cur ** 4
-            for k in range(N_CONTACTS):
-                lowest[k] = min(lowest[k], forces[r, k])
-            for o in range(n_probes):
-                y = 0.0
-                for j in range(n_modes):
-                    y += probes[o, j] * states[r, N_VEHICLE + j]
-                deflection_peak[o] = max(deflection_peak[o], abs(y))
+        for c in range(1):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, 1 * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, 1 * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
         if last:
             break
         for i in range(n):
@@ -1686,28 +2272,162 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
         if contact[k] == 0.0:  # still off the road at the end
             airborne_time[k] += time[n_steps] - left_road[k]
     samples = n_steps + 1
-    i = 0
-    for j in range(N_VEHICLE):
-        metrics[i] = peak[j]
-        i += 1
-    for j in range(N_VEHICLE):
-        metrics[i] = numpy.sqrt(square[j] / samples)
-        i += 1
-    for w in range(n_weighted):
-        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
-        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
-        i += 2
+    for c in range(1):
+        out = metrics
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static:
+                out[i + 1] = static_peak[c, o]
+            i += 2
+    return -1
+
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
+def crossing_metrics_bonded_cases(time, state0, params, bridges, probes, road, limits, sos,
+                                  fs_hz, weighted, with_static, metrics):
+    """crossing_metrics_bonded of CASES cases at once through rk4_bonded_cases (the cases
+    and arrays as there: state0, params, bridges, road and limits a row per case; the grid,
+    the output points' shapes probes, the weighting sos and fs_hz shared); metrics[c] and
+    with_static[c] case c's. Each case's metrics are crossing_metrics_bonded's bit for
+    bit. Returns -1, or (metrics nan) 1 + the first step after which any case's state
+    left its limits: the caller then integrates the cases one by one."""
+    n = state0.shape[-1]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    n_steps = time.shape[0] - 1
+    n_weighted = weighted.shape[0]
+    n_sections = sos.shape[1]
+    n_probes = probes.shape[0]
+    bridge = bridges[0]
+    window = min(WINDOW_STEPS, n_steps)
+    states = numpy.empty((window + 1, CASES * n))
+    accelerations = numpy.empty((window + 1, CASES * nq))
+    forces = numpy.empty((window + 1, CASES * 1))
+    events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
+    contact = numpy.ones(N_CONTACTS)
+    # running metrics, a row per case
+    peak = numpy.zeros((CASES, N_VEHICLE))
+    square = numpy.zeros((CASES, N_VEHICLE))
+    filter_state = numpy.zeros((CASES, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((CASES, n_weighted))
+    weighted_fourth = numpy.zeros((CASES, n_weighted))
+    lowest = numpy.full((CASES, N_CONTACTS), numpy.inf)
+    lift_offs = numpy.zeros(N_CONTACTS)
+    airborne_time = numpy.zeros(N_CONTACTS)
+    left_road = numpy.zeros(N_CONTACTS)
+    deflection_peak = numpy.zeros((CASES, n_probes))
+    static_peak = numpy.zeros((CASES, n_probes))
+    for c in range(CASES):
+        if not with_static[c]:
+            continue
+        # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
+        smooth = numpy.zeros(6)
+        smooth[1] = 1.0
+        # (X = 0 on the road alone, no modes: a zero-length step of rk4_bonded, as
+        # Crossing.static_contact_forces)
+        alone = numpy.zeros(HEADER)
+        alone[0] = bridge[0]
+        rest = numpy.zeros((2, 1))
+        rk4_bonded(numpy.zeros(2), numpy.zeros(2 * N_VEHICLE), params[c], alone, smooth,
+                   numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
+                   numpy.empty((2, N_VEHICLE)), rest)
+        static = rest[0]
+        static_peaks(time, params[c], bridges[c], probes, static, static_peak[c])
+    x = state0.copy()
+    start = 0
+    while True:
+        m = min(window, n_steps - start)
+        last = start + m == n_steps
+        events[:, 0] = numpy.nan
+        failed = rk4_bonded_cases(time[start:start + m + 1], x, params, bridges, road, limits,
+                                  states[:m + 1], accelerations[:m + 1], forces[:m + 1])
+        if failed != -1:
+            metrics[:] = numpy.nan
+            return failed if failed < 0 else start + failed
+        for e in range(WINDOW_EVENTS):
+            if not numpy.isfinite(events[e, 0]):
+                break
+            k = int(events[e, 1])
+            if events[e, 2] < 0.0:
+                lift_offs[k] += 1.0
+                left_road[k] = events[e, 0]
+            else:
+                airborne_time[k] += events[e, 0] - left_road[k]
+        for c in range(CASES):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, CASES * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, CASES * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, CASES * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, CASES * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
+        if last:
+            break
+        for c in range(CASES):
+            for i in range(n):
+                x[c, i] = states[m, CASES * i + c]
+        start += m
     for k in range(N_CONTACTS):
-        metrics[i] = lowest[k]
-        metrics[i + N_CONTACTS] = lift_offs[k]
-        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
-        i += 1
-    i += 2 * N_CONTACTS
-    for o in range(n_probes):
-        metrics[i] = deflection_peak[o]
-        if with_static:
-            metrics[i + 1] = static_peak[o]
-        i += 2
+        if contact[k] == 0.0:  # still off the road at the end
+            airborne_time[k] += time[n_steps] - left_road[k]
+    samples = n_steps + 1
+    for c in range(CASES):
+        out = metrics[c]
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static[c]:
+                out[i + 1] = static_peak[c, o]
+            i += 2
     return -1
 
 

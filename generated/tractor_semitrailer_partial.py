@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a2f051ef914b26290d7ea41a5f13384032e4cc9644defceea3f9b5f05ef92f61
+# vbi-generated: sha256=e67f4a2a3a7c76500d14156b975a8b9c7c0acc963fc24895357793f7c7ed30af
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "a2f051ef914b26290d7ea41a5f13384032e4cc9644defceea3f9b5f05ef92f61"
+INPUT_HASH = "e67f4a2a3a7c76500d14156b975a8b9c7c0acc963fc24895357793f7c7ed30af"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -1975,7 +1975,9 @@ def _lanes_binary(name):
 
 
 for _operator, _instruction in ((operator.add, "fadd"), (operator.sub, "fsub"),
-                                (operator.mul, "fmul"), (operator.truediv, "fdiv")):
+                                (operator.mul, "fmul"), (operator.truediv, "fdiv"),
+                                (operator.iadd, "fadd"), (operator.isub, "fsub"),
+                                (operator.imul, "fmul"), (operator.itruediv, "fdiv")):
     @infer_global(_operator)
     class _LanesBinary(AbstractTemplate):
         def generic(self, args, kws):
@@ -3100,6 +3102,1564 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     return -1
 
 
+
+
+#: cases integrated at once by rk4_bonded_cases, one per lane of a Lanes value
+CASES = LANES
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _road_cases(road, x):
+    """road_at of CASES road tables at one x, as Lanes: road[:, c] is case c's table, the
+    tables of one length, start x0 and step h (the nodes' heights and slopes differ). The
+    same operations as road_at, lane by lane, the node and weights found once."""
+    x0 = road[0, 0]
+    h = road[1, 0]
+    n_points = (road.shape[0] - 2) // 2
+    s = min(max((x - x0) / h, 0.0), n_points - 1.0)
+    j = min(int(s), n_points - 2)
+    tau = s - j
+    r0 = _load2(road, 2 + 2 * j, 0)
+    d0 = _load2(road, 3 + 2 * j, 0) * h
+    r1 = _load2(road, 4 + 2 * j, 0)
+    d1 = _load2(road, 5 + 2 * j, 0) * h
+    tau2 = tau * tau
+    tau3 = tau2 * tau
+    height = ((2.0 * tau3 - 3.0 * tau2 + 1.0) * r0 + (tau3 - 2.0 * tau2 + tau) * d0
+              + (-2.0 * tau3 + 3.0 * tau2) * r1 + (tau3 - tau2) * d1)
+    slope = ((6.0 * tau2 - 6.0 * tau) * r0 + (3.0 * tau2 - 4.0 * tau + 1.0) * d0
+             + (6.0 * tau - 6.0 * tau2) * r1 + (3.0 * tau2 - 2.0 * tau) * d1) / h
+    return height, slope
+#: the parameters rk4_bonded_cases takes from its first case (the motion and the contacts'
+#: positions: equal in the cases of one call); the others are a lane each
+SHARED_PARAMETERS = ("a", "f1", "s3", "u0", "v", "w1", "w2", )
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accelerations,
+                     outputs):
+    """rk4_bonded for CASES cases at once, case l in lane l of every Lanes value: each
+    case's states, accelerations and outputs are rk4_bonded's, bit for bit (every
+    operation is the same IEEE one, lane by lane; the contact sums are added in
+    rk4_bonded's order). The cases share the time grid, the SHARED_PARAMETERS (their
+    contacts are where case 0's are) and the bridge's mode shapes (bridges[l]: the same
+    array but for omega^2 and damping); each has its own parameters params[l], initial
+    state state0[l], road table road[:, l] (the tables of one length, start and step: the
+    cases' tables side by side) and limits[l]. Histories: states[s, CASES * i + l] is
+    state i of case l at time[s]; accelerations and outputs the same. Vectorised across
+    the cases:
+    one case's loop is a chain of dependent operations that leaves most of the machine's
+    vector width and pipelines idle. Returns -1, or 1 + the first step after which any
+    case's state left its limits (the caller integrates those cases one by one)."""
+    n = state0.shape[1]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    bridge = bridges[0]
+    constants_0 = _constants(params[0])
+    constants_1 = _constants(params[1])
+    constants_2 = _constants(params[2])
+    constants_3 = _constants(params[3])
+    u0 = constants_0[0]
+    v = constants_0[1]
+    a = constants_0[2]
+    m_a1 = _lanes(constants_0[3], constants_1[3], constants_2[3], constants_3[3])
+    J1 = _lanes(constants_0[4], constants_1[4], constants_2[4], constants_3[4])
+    m_a2 = _lanes(constants_0[5], constants_1[5], constants_2[5], constants_3[5])
+    J2 = _lanes(constants_0[6], constants_1[6], constants_2[6], constants_3[6])
+    m_t1 = _lanes(constants_0[7], constants_1[7], constants_2[7], constants_3[7])
+    m_t2 = _lanes(constants_0[8], constants_1[8], constants_2[8], constants_3[8])
+    m_t3 = _lanes(constants_0[9], constants_1[9], constants_2[9], constants_3[9])
+    w1 = constants_0[10]
+    a1 = _lanes(constants_0[11], constants_1[11], constants_2[11], constants_3[11])
+    f1 = constants_0[12]
+    a2 = _lanes(constants_0[13], constants_1[13], constants_2[13], constants_3[13])
+    w2 = constants_0[14]
+    s3 = constants_0[15]
+    k1 = _lanes(constants_0[16], constants_1[16], constants_2[16], constants_3[16])
+    k2 = _lanes(constants_0[17], constants_1[17], constants_2[17], constants_3[17])
+    k3 = _lanes(constants_0[18], constants_1[18], constants_2[18], constants_3[18])
+    c1 = _lanes(constants_0[19], constants_1[19], constants_2[19], constants_3[19])
+    c2 = _lanes(constants_0[20], constants_1[20], constants_2[20], constants_3[20])
+    c3 = _lanes(constants_0[21], constants_1[21], constants_2[21], constants_3[21])
+    k_t1 = _lanes(constants_0[22], constants_1[22], constants_2[22], constants_3[22])
+    k_t2 = _lanes(constants_0[23], constants_1[23], constants_2[23], constants_3[23])
+    k_t3 = _lanes(constants_0[24], constants_1[24], constants_2[24], constants_3[24])
+    c_t1 = _lanes(constants_0[25], constants_1[25], constants_2[25], constants_3[25])
+    c_t2 = _lanes(constants_0[26], constants_1[26], constants_2[26], constants_3[26])
+    c_t3 = _lanes(constants_0[27], constants_1[27], constants_2[27], constants_3[27])
+    g = _lanes(constants_0[28], constants_1[28], constants_2[28], constants_3[28])
+    term_const_0 = _lanes(constants_0[29], constants_1[29], constants_2[29], constants_3[29])
+    term_const_1 = _lanes(constants_0[30], constants_1[30], constants_2[30], constants_3[30])
+    term_const_2 = _lanes(constants_0[31], constants_1[31], constants_2[31], constants_3[31])
+    term_const_3 = _lanes(constants_0[32], constants_1[32], constants_2[32], constants_3[32])
+    term_const_4 = _lanes(constants_0[33], constants_1[33], constants_2[33], constants_3[33])
+    term_const_5 = _lanes(constants_0[34], constants_1[34], constants_2[34], constants_3[34])
+    term_const_6 = _lanes(constants_0[35], constants_1[35], constants_2[35], constants_3[35])
+    term_const_7 = _lanes(constants_0[36], constants_1[36], constants_2[36], constants_3[36])
+    term_const_8 = _lanes(constants_0[37], constants_1[37], constants_2[37], constants_3[37])
+    term_const_9 = _lanes(constants_0[38], constants_1[38], constants_2[38], constants_3[38])
+    term_const_10 = _lanes(constants_0[39], constants_1[39], constants_2[39], constants_3[39])
+    term_const_11 = _lanes(constants_0[40], constants_1[40], constants_2[40], constants_3[40])
+    term_const_12 = _lanes(constants_0[41], constants_1[41], constants_2[41], constants_3[41])
+    term_const_13 = _lanes(constants_0[42], constants_1[42], constants_2[42], constants_3[42])
+    term_const_14 = _lanes(constants_0[43], constants_1[43], constants_2[43], constants_3[43])
+    term_const_15 = _lanes(constants_0[44], constants_1[44], constants_2[44], constants_3[44])
+    term_const_16 = _lanes(constants_0[45], constants_1[45], constants_2[45], constants_3[45])
+    term_const_17 = _lanes(constants_0[46], constants_1[46], constants_2[46], constants_3[46])
+    term_const_18 = _lanes(constants_0[47], constants_1[47], constants_2[47], constants_3[47])
+    term_const_19 = _lanes(constants_0[48], constants_1[48], constants_2[48], constants_3[48])
+    term_const_20 = _lanes(constants_0[49], constants_1[49], constants_2[49], constants_3[49])
+    term_const_21 = _lanes(constants_0[50], constants_1[50], constants_2[50], constants_3[50])
+    term_const_22 = _lanes(constants_0[51], constants_1[51], constants_2[51], constants_3[51])
+    term_const_23 = _lanes(constants_0[52], constants_1[52], constants_2[52], constants_3[52])
+    term_const_24 = _lanes(constants_0[53], constants_1[53], constants_2[53], constants_3[53])
+    term_const_25 = _lanes(constants_0[54], constants_1[54], constants_2[54], constants_3[54])
+    term_const_26 = _lanes(constants_0[55], constants_1[55], constants_2[55], constants_3[55])
+    term_const_27 = _lanes(constants_0[56], constants_1[56], constants_2[56], constants_3[56])
+    term_const_28 = _lanes(constants_0[57], constants_1[57], constants_2[57], constants_3[57])
+    term_const_29 = _lanes(constants_0[58], constants_1[58], constants_2[58], constants_3[58])
+    term_const_30 = _lanes(constants_0[59], constants_1[59], constants_2[59], constants_3[59])
+    term_const_31 = _lanes(constants_0[60], constants_1[60], constants_2[60], constants_3[60])
+    term_const_32 = _lanes(constants_0[61], constants_1[61], constants_2[61], constants_3[61])
+    term_const_33 = _lanes(constants_0[62], constants_1[62], constants_2[62], constants_3[62])
+    term_const_34 = _lanes(constants_0[63], constants_1[63], constants_2[63], constants_3[63])
+    term_const_35 = _lanes(constants_0[64], constants_1[64], constants_2[64], constants_3[64])
+    term_const_36 = _lanes(constants_0[65], constants_1[65], constants_2[65], constants_3[65])
+    term_const_37 = _lanes(constants_0[66], constants_1[66], constants_2[66], constants_3[66])
+    term_const_38 = _lanes(constants_0[67], constants_1[67], constants_2[67], constants_3[67])
+    term_const_39 = _lanes(constants_0[68], constants_1[68], constants_2[68], constants_3[68])
+    term_const_40 = _lanes(constants_0[69], constants_1[69], constants_2[69], constants_3[69])
+    term_const_41 = _lanes(constants_0[70], constants_1[70], constants_2[70], constants_3[70])
+    term_const_42 = _lanes(constants_0[71], constants_1[71], constants_2[71], constants_3[71])
+    term_const_43 = _lanes(constants_0[72], constants_1[72], constants_2[72], constants_3[72])
+    term_const_44 = _lanes(constants_0[73], constants_1[73], constants_2[73], constants_3[73])
+    term_const_45 = _lanes(constants_0[74], constants_1[74], constants_2[74], constants_3[74])
+    term_const_46 = _lanes(constants_0[75], constants_1[75], constants_2[75], constants_3[75])
+    term_const_47 = _lanes(constants_0[76], constants_1[76], constants_2[76], constants_3[76])
+    term_const_48 = _lanes(constants_0[77], constants_1[77], constants_2[77], constants_3[77])
+    term_const_49 = _lanes(constants_0[78], constants_1[78], constants_2[78], constants_3[78])
+    term_const_50 = _lanes(constants_0[79], constants_1[79], constants_2[79], constants_3[79])
+    term_const_51 = _lanes(constants_0[80], constants_1[80], constants_2[80], constants_3[80])
+    term_const_52 = _lanes(constants_0[81], constants_1[81], constants_2[81], constants_3[81])
+    term_const_53 = _lanes(constants_0[82], constants_1[82], constants_2[82], constants_3[82])
+    term_const_54 = _lanes(constants_0[83], constants_1[83], constants_2[83], constants_3[83])
+    term_const_55 = _lanes(constants_0[84], constants_1[84], constants_2[84], constants_3[84])
+    term_const_56 = _lanes(constants_0[85], constants_1[85], constants_2[85], constants_3[85])
+    term_const_57 = _lanes(constants_0[86], constants_1[86], constants_2[86], constants_3[86])
+    term_const_58 = _lanes(constants_0[87], constants_1[87], constants_2[87], constants_3[87])
+    term_const_59 = _lanes(constants_0[88], constants_1[88], constants_2[88], constants_3[88])
+    term_const_60 = _lanes(constants_0[89], constants_1[89], constants_2[89], constants_3[89])
+    term_const_61 = _lanes(constants_0[90], constants_1[90], constants_2[90], constants_3[90])
+    term_const_62 = _lanes(constants_0[91], constants_1[91], constants_2[91], constants_3[91])
+    term_const_63 = _lanes(constants_0[92], constants_1[92], constants_2[92], constants_3[92])
+    term_const_64 = _lanes(constants_0[93], constants_1[93], constants_2[93], constants_3[93])
+    term_const_65 = _lanes(constants_0[94], constants_1[94], constants_2[94], constants_3[94])
+    term_const_66 = _lanes(constants_0[95], constants_1[95], constants_2[95], constants_3[95])
+    term_const_67 = _lanes(constants_0[96], constants_1[96], constants_2[96], constants_3[96])
+    term_const_68 = _lanes(constants_0[97], constants_1[97], constants_2[97], constants_3[97])
+    term_const_69 = _lanes(constants_0[98], constants_1[98], constants_2[98], constants_3[98])
+    term_const_70 = _lanes(constants_0[99], constants_1[99], constants_2[99], constants_3[99])
+    term_const_71 = _lanes(constants_0[100], constants_1[100], constants_2[100], constants_3[100])
+    term_const_72 = _lanes(constants_0[101], constants_1[101], constants_2[101], constants_3[101])
+    term_const_73 = _lanes(constants_0[102], constants_1[102], constants_2[102], constants_3[102])
+    term_const_74 = _lanes(constants_0[103], constants_1[103], constants_2[103], constants_3[103])
+    term_const_75 = _lanes(constants_0[104], constants_1[104], constants_2[104], constants_3[104])
+    term_const_76 = _lanes(constants_0[105], constants_1[105], constants_2[105], constants_3[105])
+    term_const_77 = _lanes(constants_0[106], constants_1[106], constants_2[106], constants_3[106])
+    term_const_78 = _lanes(constants_0[107], constants_1[107], constants_2[107], constants_3[107])
+    term_const_79 = _lanes(constants_0[108], constants_1[108], constants_2[108], constants_3[108])
+    term_const_80 = _lanes(constants_0[109], constants_1[109], constants_2[109], constants_3[109])
+    term_const_81 = _lanes(constants_0[110], constants_1[110], constants_2[110], constants_3[110])
+    term_const_82 = _lanes(constants_0[111], constants_1[111], constants_2[111], constants_3[111])
+    term_const_83 = _lanes(constants_0[112], constants_1[112], constants_2[112], constants_3[112])
+    term_const_84 = _lanes(constants_0[113], constants_1[113], constants_2[113], constants_3[113])
+    term_const_85 = _lanes(constants_0[114], constants_1[114], constants_2[114], constants_3[114])
+    term_const_86 = _lanes(constants_0[115], constants_1[115], constants_2[115], constants_3[115])
+    lift_term_const_0 = _lanes(constants_0[116], constants_1[116], constants_2[116], constants_3[116])
+    lift_term_const_1 = _lanes(constants_0[117], constants_1[117], constants_2[117], constants_3[117])
+    lift_term_const_2 = _lanes(constants_0[118], constants_1[118], constants_2[118], constants_3[118])
+    lift_term_const_3 = _lanes(constants_0[119], constants_1[119], constants_2[119], constants_3[119])
+    lift_term_const_4 = _lanes(constants_0[120], constants_1[120], constants_2[120], constants_3[120])
+    lift_term_const_5 = _lanes(constants_0[121], constants_1[121], constants_2[121], constants_3[121])
+    lift_term_const_6 = _lanes(constants_0[122], constants_1[122], constants_2[122], constants_3[122])
+    lift_term_const_7 = _lanes(constants_0[123], constants_1[123], constants_2[123], constants_3[123])
+    lift_term_const_8 = _lanes(constants_0[124], constants_1[124], constants_2[124], constants_3[124])
+    lift_term_const_9 = _lanes(constants_0[125], constants_1[125], constants_2[125], constants_3[125])
+    lift_term_const_10 = _lanes(constants_0[126], constants_1[126], constants_2[126], constants_3[126])
+    lift_term_const_11 = _lanes(constants_0[127], constants_1[127], constants_2[127], constants_3[127])
+    lift_term_const_12 = _lanes(constants_0[128], constants_1[128], constants_2[128], constants_3[128])
+    lift_term_const_13 = _lanes(constants_0[129], constants_1[129], constants_2[129], constants_3[129])
+    lift_term_const_14 = _lanes(constants_0[130], constants_1[130], constants_2[130], constants_3[130])
+    lift_term_const_15 = _lanes(constants_0[131], constants_1[131], constants_2[131], constants_3[131])
+    lift_term_const_16 = _lanes(constants_0[132], constants_1[132], constants_2[132], constants_3[132])
+    lift_term_const_17 = _lanes(constants_0[133], constants_1[133], constants_2[133], constants_3[133])
+    lift_term_const_18 = _lanes(constants_0[134], constants_1[134], constants_2[134], constants_3[134])
+    lift_term_const_19 = _lanes(constants_0[135], constants_1[135], constants_2[135], constants_3[135])
+    lift_term_const_20 = _lanes(constants_0[136], constants_1[136], constants_2[136], constants_3[136])
+    lift_term_const_21 = _lanes(constants_0[137], constants_1[137], constants_2[137], constants_3[137])
+    lift_term_const_22 = _lanes(constants_0[138], constants_1[138], constants_2[138], constants_3[138])
+    lift_term_const_23 = _lanes(constants_0[139], constants_1[139], constants_2[139], constants_3[139])
+    lift_term_const_24 = _lanes(constants_0[140], constants_1[140], constants_2[140], constants_3[140])
+    lift_term_const_25 = _lanes(constants_0[141], constants_1[141], constants_2[141], constants_3[141])
+    lift_term_const_26 = _lanes(constants_0[142], constants_1[142], constants_2[142], constants_3[142])
+    lift_term_const_27 = _lanes(constants_0[143], constants_1[143], constants_2[143], constants_3[143])
+    out_term_const_0 = _lanes(constants_0[144], constants_1[144], constants_2[144], constants_3[144])
+    out_term_const_1 = _lanes(constants_0[145], constants_1[145], constants_2[145], constants_3[145])
+    out_term_const_2 = _lanes(constants_0[146], constants_1[146], constants_2[146], constants_3[146])
+    out_term_const_3 = _lanes(constants_0[147], constants_1[147], constants_2[147], constants_3[147])
+    out_term_const_4 = _lanes(constants_0[148], constants_1[148], constants_2[148], constants_3[148])
+    out_term_const_5 = _lanes(constants_0[149], constants_1[149], constants_2[149], constants_3[149])
+    out_term_const_6 = _lanes(constants_0[150], constants_1[150], constants_2[150], constants_3[150])
+    out_term_const_7 = _lanes(constants_0[151], constants_1[151], constants_2[151], constants_3[151])
+    out_term_const_8 = _lanes(constants_0[152], constants_1[152], constants_2[152], constants_3[152])
+    out_term_const_9 = _lanes(constants_0[153], constants_1[153], constants_2[153], constants_3[153])
+    out_term_const_10 = _lanes(constants_0[154], constants_1[154], constants_2[154], constants_3[154])
+    L = bridge[0]
+    n_all = int(bridge[1])
+    sine = bridge[2] == 0.0
+    npad = (n_modes + LANES - 1) // LANES * LANES
+    # per mode and case (row j, column l), padded to npad modes with zeros: as rk4_bonded
+    omega2 = numpy.zeros((npad, CASES))
+    damping = numpy.zeros((npad, CASES))
+    xq = numpy.zeros((npad, CASES))
+    xqd = numpy.zeros((npad, CASES))
+    zq = numpy.zeros((npad, CASES))
+    zqd = numpy.zeros((npad, CASES))
+    increment_q = numpy.zeros((npad, CASES))
+    increment_qd = numpy.zeros((npad, CASES))
+    qdd = numpy.zeros((npad, CASES))
+    scale = numpy.zeros(npad)
+    dscale = numpy.zeros(npad)
+    for j in range(n_modes):
+        for c in range(CASES):
+            omega2[j, c] = bridges[c, HEADER + j]
+            damping[j, c] = bridges[c, HEADER + n_all + j]
+            xq[j, c] = state0[c, N_VEHICLE + j]
+            xqd[j, c] = state0[c, nq + N_VEHICLE + j]
+        scale[j] = bridge[3]
+        dscale[j] = bridge[3] * (j + 1) * numpy.pi / L
+    # the mode shapes at the contacts (shared by the cases), as rk4_bonded
+    shapes = numpy.zeros((6 * N_CONTACTS, npad))
+    first, middle, final = 0, 2 * N_CONTACTS, 4 * N_CONTACTS
+    rotation = numpy.empty((N_CONTACTS, 2))
+    positions = numpy.empty(2 * N_CONTACTS)
+    rotation[0, 1], rotation[0, 0] = _sincos(numpy.pi * ((0) - (0)) / L)
+    rotation[1, 1], rotation[1, 0] = _sincos(numpy.pi * ((-w1) - (0)) / L)
+    rotation[2, 1], rotation[2, 0] = _sincos(numpy.pi * ((-f1 + s3 - w2) - (0)) / L)
+    rotation[3, 1], rotation[3, 0] = _sincos(numpy.pi * ((-f1 - w2) - (0)) / L)
+    rotation[4, 1], rotation[4, 0] = _sincos(numpy.pi * ((-f1 - s3 - w2) - (0)) / L)
+    start_0 = _lanes(state0[0, 0], state0[1, 0], state0[2, 0], state0[3, 0])
+    start_rate_0 = _lanes(state0[0, nq + 0], state0[1, nq + 0], state0[2, nq + 0], state0[3, nq + 0])
+    y_t1 = start_0
+    y_t1_dot = start_rate_0
+    start_1 = _lanes(state0[0, 1], state0[1, 1], state0[2, 1], state0[3, 1])
+    start_rate_1 = _lanes(state0[0, nq + 1], state0[1, nq + 1], state0[2, nq + 1], state0[3, nq + 1])
+    y_t2 = start_1
+    y_t2_dot = start_rate_1
+    start_2 = _lanes(state0[0, 2], state0[1, 2], state0[2, 2], state0[3, 2])
+    start_rate_2 = _lanes(state0[0, nq + 2], state0[1, nq + 2], state0[2, nq + 2], state0[3, nq + 2])
+    y_t3 = start_2
+    y_t3_dot = start_rate_2
+    start_3 = _lanes(state0[0, 3], state0[1, 3], state0[2, 3], state0[3, 3])
+    start_rate_3 = _lanes(state0[0, nq + 3], state0[1, nq + 3], state0[2, nq + 3], state0[3, nq + 3])
+    y_t4 = start_3
+    y_t4_dot = start_rate_3
+    start_4 = _lanes(state0[0, 4], state0[1, 4], state0[2, 4], state0[3, 4])
+    start_rate_4 = _lanes(state0[0, nq + 4], state0[1, nq + 4], state0[2, nq + 4], state0[3, nq + 4])
+    y_t5 = start_4
+    y_t5_dot = start_rate_4
+    start_5 = _lanes(state0[0, 5], state0[1, 5], state0[2, 5], state0[3, 5])
+    start_rate_5 = _lanes(state0[0, nq + 5], state0[1, nq + 5], state0[2, nq + 5], state0[3, nq + 5])
+    y_1 = start_5
+    y_1_dot = start_rate_5
+    start_6 = _lanes(state0[0, 6], state0[1, 6], state0[2, 6], state0[3, 6])
+    start_rate_6 = _lanes(state0[0, nq + 6], state0[1, nq + 6], state0[2, nq + 6], state0[3, nq + 6])
+    theta1 = start_6
+    theta1_dot = start_rate_6
+    start_7 = _lanes(state0[0, 7], state0[1, 7], state0[2, 7], state0[3, 7])
+    start_rate_7 = _lanes(state0[0, nq + 7], state0[1, nq + 7], state0[2, nq + 7], state0[3, nq + 7])
+    theta2 = start_7
+    theta2_dot = start_rate_7
+    t = time[0]
+    u = u0 + v * t + 0.5 * a * t * t
+    if sine:
+        _sine_blocks(u + 0, u + 0, bridge, scale, dscale, rotation, shapes, first, first)
+    else:
+        positions[0] = u + 0
+        positions[1] = u + -w1
+        positions[2] = u + -f1 + s3 - w2
+        positions[3] = u + -f1 - w2
+        positions[4] = u + -f1 - s3 - w2
+        for k in range(N_CONTACTS):
+            _table_blocks(positions[k], bridge, n_modes, shapes, first, k)
+    road_end_1, road_slope_end_1 = _road_cases(road, u + 0)
+
+    xi = u + 0
+    Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_1 = 1.0
+    road_end_2, road_slope_end_2 = _road_cases(road, u + -w1)
+
+    xi = u + -w1
+    Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_2 = 1.0
+    road_end_3, road_slope_end_3 = _road_cases(road, u + -f1 + s3 - w2)
+
+    xi = u + -f1 + s3 - w2
+    Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_3 = 1.0
+    road_end_4, road_slope_end_4 = _road_cases(road, u + -f1 - w2)
+
+    xi = u + -f1 - w2
+    Lambda_4 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_4 = 1.0
+    road_end_5, road_slope_end_5 = _road_cases(road, u + -f1 - s3 - w2)
+
+    xi = u + -f1 - s3 - w2
+    Lambda_5 = 1.0 if 0.0 < xi < L else 0.0
+    gamma_5 = 1.0
+    deflection_1_0 = _splat(0.0)
+    deflection_1_1 = _splat(0.0)
+    deflection_1_2 = _splat(0.0)
+    deflection_1_3 = _splat(0.0)
+    velocity_1_0 = _splat(0.0)
+    velocity_1_1 = _splat(0.0)
+    velocity_1_2 = _splat(0.0)
+    velocity_1_3 = _splat(0.0)
+    deflection_2_0 = _splat(0.0)
+    deflection_2_1 = _splat(0.0)
+    deflection_2_2 = _splat(0.0)
+    deflection_2_3 = _splat(0.0)
+    velocity_2_0 = _splat(0.0)
+    velocity_2_1 = _splat(0.0)
+    velocity_2_2 = _splat(0.0)
+    velocity_2_3 = _splat(0.0)
+    deflection_3_0 = _splat(0.0)
+    deflection_3_1 = _splat(0.0)
+    deflection_3_2 = _splat(0.0)
+    deflection_3_3 = _splat(0.0)
+    velocity_3_0 = _splat(0.0)
+    velocity_3_1 = _splat(0.0)
+    velocity_3_2 = _splat(0.0)
+    velocity_3_3 = _splat(0.0)
+    deflection_4_0 = _splat(0.0)
+    deflection_4_1 = _splat(0.0)
+    deflection_4_2 = _splat(0.0)
+    deflection_4_3 = _splat(0.0)
+    velocity_4_0 = _splat(0.0)
+    velocity_4_1 = _splat(0.0)
+    velocity_4_2 = _splat(0.0)
+    velocity_4_3 = _splat(0.0)
+    deflection_5_0 = _splat(0.0)
+    deflection_5_1 = _splat(0.0)
+    deflection_5_2 = _splat(0.0)
+    deflection_5_3 = _splat(0.0)
+    velocity_5_0 = _splat(0.0)
+    velocity_5_1 = _splat(0.0)
+    velocity_5_2 = _splat(0.0)
+    velocity_5_3 = _splat(0.0)
+    for block in range(0, npad, LANES):
+        j = block + 0
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
+        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
+        deflection_2_0 = deflection_2_0 + shapes[first + 1, j] * position
+        velocity_2_0 = velocity_2_0 + shapes[first + 1, j] * rate
+        deflection_3_0 = deflection_3_0 + shapes[first + 2, j] * position
+        velocity_3_0 = velocity_3_0 + shapes[first + 2, j] * rate
+        deflection_4_0 = deflection_4_0 + shapes[first + 3, j] * position
+        velocity_4_0 = velocity_4_0 + shapes[first + 3, j] * rate
+        deflection_5_0 = deflection_5_0 + shapes[first + 4, j] * position
+        velocity_5_0 = velocity_5_0 + shapes[first + 4, j] * rate
+        j = block + 1
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
+        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
+        deflection_2_1 = deflection_2_1 + shapes[first + 1, j] * position
+        velocity_2_1 = velocity_2_1 + shapes[first + 1, j] * rate
+        deflection_3_1 = deflection_3_1 + shapes[first + 2, j] * position
+        velocity_3_1 = velocity_3_1 + shapes[first + 2, j] * rate
+        deflection_4_1 = deflection_4_1 + shapes[first + 3, j] * position
+        velocity_4_1 = velocity_4_1 + shapes[first + 3, j] * rate
+        deflection_5_1 = deflection_5_1 + shapes[first + 4, j] * position
+        velocity_5_1 = velocity_5_1 + shapes[first + 4, j] * rate
+        j = block + 2
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
+        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
+        deflection_2_2 = deflection_2_2 + shapes[first + 1, j] * position
+        velocity_2_2 = velocity_2_2 + shapes[first + 1, j] * rate
+        deflection_3_2 = deflection_3_2 + shapes[first + 2, j] * position
+        velocity_3_2 = velocity_3_2 + shapes[first + 2, j] * rate
+        deflection_4_2 = deflection_4_2 + shapes[first + 3, j] * position
+        velocity_4_2 = velocity_4_2 + shapes[first + 3, j] * rate
+        deflection_5_2 = deflection_5_2 + shapes[first + 4, j] * position
+        velocity_5_2 = velocity_5_2 + shapes[first + 4, j] * rate
+        j = block + 3
+        position = _load2(xq, j, 0)
+        rate = _load2(xqd, j, 0)
+        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
+        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
+        deflection_2_3 = deflection_2_3 + shapes[first + 1, j] * position
+        velocity_2_3 = velocity_2_3 + shapes[first + 1, j] * rate
+        deflection_3_3 = deflection_3_3 + shapes[first + 2, j] * position
+        velocity_3_3 = velocity_3_3 + shapes[first + 2, j] * rate
+        deflection_4_3 = deflection_4_3 + shapes[first + 3, j] * position
+        velocity_4_3 = velocity_4_3 + shapes[first + 3, j] * rate
+        deflection_5_3 = deflection_5_3 + shapes[first + 4, j] * position
+        velocity_5_3 = velocity_5_3 + shapes[first + 4, j] * rate
+    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+    deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+    velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+    deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
+    velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
+    deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
+    velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
+    deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
+    velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
+    u_ddot = a
+    n_steps = time.shape[0] - 1
+    for s in range(n_steps + 1):
+        t = time[s]
+        _store2(states, s, CASES * 0, start_0)
+        _store2(states, s, CASES * (nq + 0), start_rate_0)
+        _store2(states, s, CASES * 1, start_1)
+        _store2(states, s, CASES * (nq + 1), start_rate_1)
+        _store2(states, s, CASES * 2, start_2)
+        _store2(states, s, CASES * (nq + 2), start_rate_2)
+        _store2(states, s, CASES * 3, start_3)
+        _store2(states, s, CASES * (nq + 3), start_rate_3)
+        _store2(states, s, CASES * 4, start_4)
+        _store2(states, s, CASES * (nq + 4), start_rate_4)
+        _store2(states, s, CASES * 5, start_5)
+        _store2(states, s, CASES * (nq + 5), start_rate_5)
+        _store2(states, s, CASES * 6, start_6)
+        _store2(states, s, CASES * (nq + 6), start_rate_6)
+        _store2(states, s, CASES * 7, start_7)
+        _store2(states, s, CASES * (nq + 7), start_rate_7)
+        for j in range(n_modes):
+            _store2(states, s, CASES * (N_VEHICLE + j), _load2(xq, j, 0))
+            _store2(states, s, CASES * (nq + N_VEHICLE + j), _load2(xqd, j, 0))
+        road_start_1 = road_end_1
+        road_slope_start_1 = road_slope_end_1
+        road_start_2 = road_end_2
+        road_slope_start_2 = road_slope_end_2
+        road_start_3 = road_end_3
+        road_slope_start_3 = road_slope_end_3
+        road_start_4 = road_end_4
+        road_slope_start_4 = road_slope_end_4
+        road_start_5 = road_end_5
+        road_slope_start_5 = road_slope_end_5
+        u_dot_start = v + a * t
+        if s < n_steps:
+            t_end = time[s + 1]
+            dt = t_end - t
+            half = 0.5 * dt
+            sixth = dt / 6.0
+            t_mid = t + half
+            u_mid = u0 + v * t_mid + 0.5 * a * t_mid * t_mid
+            u_end = u0 + v * t_end + 0.5 * a * t_end * t_end
+            u_dot_mid = v + a * t_mid
+            u_dot_end = v + a * t_end
+            xi = u_mid + 0
+            Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_1, road_slope_mid_1 = _road_cases(road, xi)
+
+            road_end_1, road_slope_end_1 = _road_cases(road, u_end + 0)
+
+            xi = u_mid + -w1
+            Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_2, road_slope_mid_2 = _road_cases(road, xi)
+
+            road_end_2, road_slope_end_2 = _road_cases(road, u_end + -w1)
+
+            xi = u_mid + -f1 + s3 - w2
+            Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_3, road_slope_mid_3 = _road_cases(road, xi)
+
+            road_end_3, road_slope_end_3 = _road_cases(road, u_end + -f1 + s3 - w2)
+
+            xi = u_mid + -f1 - w2
+            Lambda_4 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_4, road_slope_mid_4 = _road_cases(road, xi)
+
+            road_end_4, road_slope_end_4 = _road_cases(road, u_end + -f1 - w2)
+
+            xi = u_mid + -f1 - s3 - w2
+            Lambda_5 = 1.0 if 0.0 < xi < L else 0.0
+            road_mid_5, road_slope_mid_5 = _road_cases(road, xi)
+
+            road_end_5, road_slope_end_5 = _road_cases(road, u_end + -f1 - s3 - w2)
+
+            if sine:
+                _sine_blocks(u_mid + 0, u_end + 0, bridge, scale, dscale, rotation, shapes, middle, final)
+            else:
+                positions[0] = u_mid + 0
+                positions[5] = u_end + 0
+                positions[1] = u_mid + -w1
+                positions[6] = u_end + -w1
+                positions[2] = u_mid + -f1 + s3 - w2
+                positions[7] = u_end + -f1 + s3 - w2
+                positions[3] = u_mid + -f1 - w2
+                positions[8] = u_end + -f1 - w2
+                positions[4] = u_mid + -f1 - s3 - w2
+                positions[9] = u_end + -f1 - s3 - w2
+                for k in range(2 * N_CONTACTS):
+                    _table_blocks(positions[k], bridge, n_modes, shapes,
+                                  middle if k < N_CONTACTS else final, k % N_CONTACTS)
+        u_dot = u_dot_start
+        r_1 = road_start_1
+        dr_1 = road_slope_start_1
+        r_2 = road_start_2
+        dr_2 = road_slope_start_2
+        r_3 = road_start_3
+        dr_3 = road_slope_start_3
+        r_4 = road_start_4
+        dr_4 = road_slope_start_4
+        r_5 = road_start_5
+        dr_5 = road_slope_start_5
+        term_0 = dr_1*u_dot
+        term_1 = dr_2*u_dot
+        term_2 = term_const_19*u_dot
+        term_3 = term_const_15*y_1 + term_const_16*y_1_dot + term_const_22*theta1 + term_const_23*theta1_dot
+        term_4 = Lambda_1**2
+        term_5 = Lambda_2**2
+        term_6 = term_const_84*u_dot
+        term_7 = Lambda_3**2
+        term_8 = Lambda_4**2
+        term_9 = Lambda_5**2
+        vehicle_acceleration_0 = Lambda_1*deflection_1*term_const_0 + Lambda_1*term_const_5*velocity_1 + r_1*term_const_0 + term_0*term_const_5 + term_const_1*y_1 + term_const_2*y_1_dot + term_const_3*y_t1 + term_const_4*y_t1_dot
+        vehicle_acceleration_1 = Lambda_2*deflection_2*term_const_6 + Lambda_2*term_const_11*velocity_2 + r_2*term_const_6 + term_1*term_const_11 + term_const_10*y_t2_dot + term_const_12*theta1 + term_const_13*theta1_dot + term_const_7*y_1 + term_const_8*y_1_dot + term_const_9*y_t2
+        vehicle_acceleration_2 = Lambda_3*deflection_3*term_const_14 + Lambda_3*term_const_19*velocity_3 + dr_3*term_2 + r_3*term_const_14 + term_3 + term_const_17*y_t3 + term_const_18*y_t3_dot + term_const_20*theta2 + term_const_21*theta2_dot
+        vehicle_acceleration_3 = Lambda_4*deflection_4*term_const_14 + Lambda_4*term_const_19*velocity_4 + dr_4*term_2 + r_4*term_const_14 + term_3 + term_const_17*y_t4 + term_const_18*y_t4_dot + term_const_24*theta2 + term_const_25*theta2_dot
+        vehicle_acceleration_4 = Lambda_5*deflection_5*term_const_14 + Lambda_5*term_const_19*velocity_5 + dr_5*term_2 + r_5*term_const_14 + term_3 + term_const_17*y_t5 + term_const_18*y_t5_dot + term_const_26*theta2 + term_const_27*theta2_dot
+        vehicle_acceleration_5 = term_const_28*y_1 + term_const_29*y_1_dot + term_const_30*theta1 + term_const_31*theta1_dot + term_const_32*y_t1 + term_const_33*y_t1_dot + term_const_34*y_t2 + term_const_35*y_t2_dot + term_const_36*y_t3 + term_const_37*y_t3_dot + term_const_38*theta2 + term_const_39*theta2_dot + term_const_40*y_t4 + term_const_41*y_t4_dot + term_const_42*y_t5 + term_const_43*y_t5_dot
+        vehicle_acceleration_6 = term_const_44*y_1 + term_const_45*y_1_dot + term_const_46*theta1 + term_const_47*theta1_dot + term_const_48*y_t1 + term_const_49*y_t1_dot + term_const_50*y_t2 + term_const_51*y_t2_dot + term_const_52*y_t3 + term_const_53*y_t3_dot + term_const_54*theta2 + term_const_55*theta2_dot + term_const_56*y_t4 + term_const_57*y_t4_dot + term_const_58*y_t5 + term_const_59*y_t5_dot
+        vehicle_acceleration_7 = term_const_60*y_1 + term_const_61*y_1_dot + term_const_62*theta1 + term_const_63*theta1_dot + term_const_64*y_t3 + term_const_65*y_t3_dot + term_const_66*theta2 + term_const_67*theta2_dot + term_const_68*y_t4 + term_const_69*y_t4_dot + term_const_70*y_t5 + term_const_71*y_t5_dot + term_const_72*y_t1 + term_const_73*y_t1_dot + term_const_74*y_t2 + term_const_75*y_t2_dot
+        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 + Lambda_1*r_1*term_const_77 + Lambda_1*term_0*term_const_78 + Lambda_1*term_const_76 + deflection_1*term_4*term_const_77 + term_4*term_const_78*velocity_1
+        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 + Lambda_2*r_2*term_const_79 + Lambda_2*term_1*term_const_80 + Lambda_2*term_const_81 + deflection_2*term_5*term_const_79 + term_5*term_const_80*velocity_2
+        contact_load_3 = Lambda_3*c_t3*y_t3_dot + Lambda_3*dr_3*term_6 + Lambda_3*k_t3*y_t3 + Lambda_3*r_3*term_const_83 + Lambda_3*term_const_82 + deflection_3*term_7*term_const_83 + term_7*term_const_84*velocity_3
+        contact_load_4 = Lambda_4*c_t3*y_t4_dot + Lambda_4*dr_4*term_6 + Lambda_4*k_t3*y_t4 + Lambda_4*r_4*term_const_83 + Lambda_4*term_const_85 + deflection_4*term_8*term_const_83 + term_8*term_const_84*velocity_4
+        contact_load_5 = Lambda_5*c_t3*y_t5_dot + Lambda_5*dr_5*term_6 + Lambda_5*k_t3*y_t5 + Lambda_5*r_5*term_const_83 + Lambda_5*term_const_86 + deflection_5*term_9*term_const_83 + term_9*term_const_84*velocity_5
+        _store2(accelerations, s, CASES * 0, vehicle_acceleration_0)
+        _store2(accelerations, s, CASES * 1, vehicle_acceleration_1)
+        _store2(accelerations, s, CASES * 2, vehicle_acceleration_2)
+        _store2(accelerations, s, CASES * 3, vehicle_acceleration_3)
+        _store2(accelerations, s, CASES * 4, vehicle_acceleration_4)
+        _store2(accelerations, s, CASES * 5, vehicle_acceleration_5)
+        _store2(accelerations, s, CASES * 6, vehicle_acceleration_6)
+        _store2(accelerations, s, CASES * 7, vehicle_acceleration_7)
+        # outputs at time[s]
+        out_term_0 = c_t3*u_dot
+        _store2(outputs, s, CASES * 0, gamma_1 * _splat(1.0) * (Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + out_term_const_0*y_t1 + out_term_const_1*y_t1_dot + out_term_const_2))
+        _store2(outputs, s, CASES * 1, gamma_2 * _splat(1.0) * (Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + out_term_const_3*y_t2 + out_term_const_4*y_t2_dot + out_term_const_5))
+        _store2(outputs, s, CASES * 2, gamma_3 * _splat(1.0) * (Lambda_3*c_t3*velocity_3 + Lambda_3*deflection_3*k_t3 + dr_3*out_term_0 + k_t3*r_3 + out_term_const_6*y_t3 + out_term_const_7*y_t3_dot + out_term_const_8))
+        _store2(outputs, s, CASES * 3, gamma_4 * _splat(1.0) * (Lambda_4*c_t3*velocity_4 + Lambda_4*deflection_4*k_t3 + dr_4*out_term_0 + k_t3*r_4 + out_term_const_6*y_t4 + out_term_const_7*y_t4_dot + out_term_const_9))
+        _store2(outputs, s, CASES * 4, gamma_5 * _splat(1.0) * (Lambda_5*c_t3*velocity_5 + Lambda_5*deflection_5*k_t3 + dr_5*out_term_0 + k_t3*r_5 + out_term_const_10 + out_term_const_6*y_t5 + out_term_const_7*y_t5_dot))
+
+        if s == n_steps:
+            for j in range(n_modes):
+                q_i = _load2(xq, j, 0)
+                q_i_dot = _load2(xqd, j, 0)
+                omega2_i = _load2(omega2, j, 0)
+                damping_i = _load2(damping, j, 0)
+                phi_1 = shapes[first + 0, j]
+                dphi_1 = shapes[first + 5, j]
+                phi_2 = shapes[first + 1, j]
+                dphi_2 = shapes[first + 6, j]
+                phi_3 = shapes[first + 2, j]
+                dphi_3 = shapes[first + 7, j]
+                phi_4 = shapes[first + 3, j]
+                dphi_4 = shapes[first + 8, j]
+                phi_5 = shapes[first + 4, j]
+                dphi_5 = shapes[first + 9, j]
+                _store2(accelerations, s, CASES * (N_VEHICLE + j), contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i)
+            break
+        increment_0 = y_t1_dot
+        increment_rate_0 = vehicle_acceleration_0
+        y_t1 = start_0 + half * y_t1_dot
+        y_t1_dot = start_rate_0 + half * vehicle_acceleration_0
+        increment_1 = y_t2_dot
+        increment_rate_1 = vehicle_acceleration_1
+        y_t2 = start_1 + half * y_t2_dot
+        y_t2_dot = start_rate_1 + half * vehicle_acceleration_1
+        increment_2 = y_t3_dot
+        increment_rate_2 = vehicle_acceleration_2
+        y_t3 = start_2 + half * y_t3_dot
+        y_t3_dot = start_rate_2 + half * vehicle_acceleration_2
+        increment_3 = y_t4_dot
+        increment_rate_3 = vehicle_acceleration_3
+        y_t4 = start_3 + half * y_t4_dot
+        y_t4_dot = start_rate_3 + half * vehicle_acceleration_3
+        increment_4 = y_t5_dot
+        increment_rate_4 = vehicle_acceleration_4
+        y_t5 = start_4 + half * y_t5_dot
+        y_t5_dot = start_rate_4 + half * vehicle_acceleration_4
+        increment_5 = y_1_dot
+        increment_rate_5 = vehicle_acceleration_5
+        y_1 = start_5 + half * y_1_dot
+        y_1_dot = start_rate_5 + half * vehicle_acceleration_5
+        increment_6 = theta1_dot
+        increment_rate_6 = vehicle_acceleration_6
+        theta1 = start_6 + half * theta1_dot
+        theta1_dot = start_rate_6 + half * vehicle_acceleration_6
+        increment_7 = theta2_dot
+        increment_rate_7 = vehicle_acceleration_7
+        theta2 = start_7 + half * theta2_dot
+        theta2_dot = start_rate_7 + half * vehicle_acceleration_7
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        deflection_3_0 = _splat(0.0)
+        deflection_3_1 = _splat(0.0)
+        deflection_3_2 = _splat(0.0)
+        deflection_3_3 = _splat(0.0)
+        velocity_3_0 = _splat(0.0)
+        velocity_3_1 = _splat(0.0)
+        velocity_3_2 = _splat(0.0)
+        velocity_3_3 = _splat(0.0)
+        deflection_4_0 = _splat(0.0)
+        deflection_4_1 = _splat(0.0)
+        deflection_4_2 = _splat(0.0)
+        deflection_4_3 = _splat(0.0)
+        velocity_4_0 = _splat(0.0)
+        velocity_4_1 = _splat(0.0)
+        velocity_4_2 = _splat(0.0)
+        velocity_4_3 = _splat(0.0)
+        deflection_5_0 = _splat(0.0)
+        deflection_5_1 = _splat(0.0)
+        deflection_5_2 = _splat(0.0)
+        deflection_5_3 = _splat(0.0)
+        velocity_5_0 = _splat(0.0)
+        velocity_5_1 = _splat(0.0)
+        velocity_5_2 = _splat(0.0)
+        velocity_5_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 5, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 6, j]
+            phi_3 = shapes[first + 2, j]
+            dphi_3 = shapes[first + 7, j]
+            phi_4 = shapes[first + 3, j]
+            dphi_4 = shapes[first + 8, j]
+            phi_5 = shapes[first + 4, j]
+            dphi_5 = shapes[first + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
+            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
+            deflection_3_0 = deflection_3_0 + shapes[middle + 2, j] * position
+            velocity_3_0 = velocity_3_0 + shapes[middle + 2, j] * rate
+            deflection_4_0 = deflection_4_0 + shapes[middle + 3, j] * position
+            velocity_4_0 = velocity_4_0 + shapes[middle + 3, j] * rate
+            deflection_5_0 = deflection_5_0 + shapes[middle + 4, j] * position
+            velocity_5_0 = velocity_5_0 + shapes[middle + 4, j] * rate
+            j = block + 1
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 5, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 6, j]
+            phi_3 = shapes[first + 2, j]
+            dphi_3 = shapes[first + 7, j]
+            phi_4 = shapes[first + 3, j]
+            dphi_4 = shapes[first + 8, j]
+            phi_5 = shapes[first + 4, j]
+            dphi_5 = shapes[first + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
+            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
+            deflection_3_1 = deflection_3_1 + shapes[middle + 2, j] * position
+            velocity_3_1 = velocity_3_1 + shapes[middle + 2, j] * rate
+            deflection_4_1 = deflection_4_1 + shapes[middle + 3, j] * position
+            velocity_4_1 = velocity_4_1 + shapes[middle + 3, j] * rate
+            deflection_5_1 = deflection_5_1 + shapes[middle + 4, j] * position
+            velocity_5_1 = velocity_5_1 + shapes[middle + 4, j] * rate
+            j = block + 2
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 5, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 6, j]
+            phi_3 = shapes[first + 2, j]
+            dphi_3 = shapes[first + 7, j]
+            phi_4 = shapes[first + 3, j]
+            dphi_4 = shapes[first + 8, j]
+            phi_5 = shapes[first + 4, j]
+            dphi_5 = shapes[first + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
+            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
+            deflection_3_2 = deflection_3_2 + shapes[middle + 2, j] * position
+            velocity_3_2 = velocity_3_2 + shapes[middle + 2, j] * rate
+            deflection_4_2 = deflection_4_2 + shapes[middle + 3, j] * position
+            velocity_4_2 = velocity_4_2 + shapes[middle + 3, j] * rate
+            deflection_5_2 = deflection_5_2 + shapes[middle + 4, j] * position
+            velocity_5_2 = velocity_5_2 + shapes[middle + 4, j] * rate
+            j = block + 3
+            q_i = _load2(xq, j, 0)
+            q_i_dot = _load2(xqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[first + 0, j]
+            dphi_1 = shapes[first + 5, j]
+            phi_2 = shapes[first + 1, j]
+            dphi_2 = shapes[first + 6, j]
+            phi_3 = shapes[first + 2, j]
+            dphi_3 = shapes[first + 7, j]
+            phi_4 = shapes[first + 3, j]
+            dphi_4 = shapes[first + 8, j]
+            phi_5 = shapes[first + 4, j]
+            dphi_5 = shapes[first + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(qdd, j, 0, mode_acceleration)
+            _store2(increment_q, j, 0, q_i_dot)
+            _store2(increment_qd, j, 0, mode_acceleration)
+            position = q_i + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
+            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
+            deflection_3_3 = deflection_3_3 + shapes[middle + 2, j] * position
+            velocity_3_3 = velocity_3_3 + shapes[middle + 2, j] * rate
+            deflection_4_3 = deflection_4_3 + shapes[middle + 3, j] * position
+            velocity_4_3 = velocity_4_3 + shapes[middle + 3, j] * rate
+            deflection_5_3 = deflection_5_3 + shapes[middle + 4, j] * position
+            velocity_5_3 = velocity_5_3 + shapes[middle + 4, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
+        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
+        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
+        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
+        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
+        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
+
+        for j in range(n_modes):
+            _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
+        u_dot = u_dot_mid
+        r_1 = road_mid_1
+        dr_1 = road_slope_mid_1
+        r_2 = road_mid_2
+        dr_2 = road_slope_mid_2
+        r_3 = road_mid_3
+        dr_3 = road_slope_mid_3
+        r_4 = road_mid_4
+        dr_4 = road_slope_mid_4
+        r_5 = road_mid_5
+        dr_5 = road_slope_mid_5
+        term_0 = dr_1*u_dot
+        term_1 = dr_2*u_dot
+        term_2 = term_const_19*u_dot
+        term_3 = term_const_15*y_1 + term_const_16*y_1_dot + term_const_22*theta1 + term_const_23*theta1_dot
+        term_4 = Lambda_1**2
+        term_5 = Lambda_2**2
+        term_6 = term_const_84*u_dot
+        term_7 = Lambda_3**2
+        term_8 = Lambda_4**2
+        term_9 = Lambda_5**2
+        vehicle_acceleration_0 = Lambda_1*deflection_1*term_const_0 + Lambda_1*term_const_5*velocity_1 + r_1*term_const_0 + term_0*term_const_5 + term_const_1*y_1 + term_const_2*y_1_dot + term_const_3*y_t1 + term_const_4*y_t1_dot
+        vehicle_acceleration_1 = Lambda_2*deflection_2*term_const_6 + Lambda_2*term_const_11*velocity_2 + r_2*term_const_6 + term_1*term_const_11 + term_const_10*y_t2_dot + term_const_12*theta1 + term_const_13*theta1_dot + term_const_7*y_1 + term_const_8*y_1_dot + term_const_9*y_t2
+        vehicle_acceleration_2 = Lambda_3*deflection_3*term_const_14 + Lambda_3*term_const_19*velocity_3 + dr_3*term_2 + r_3*term_const_14 + term_3 + term_const_17*y_t3 + term_const_18*y_t3_dot + term_const_20*theta2 + term_const_21*theta2_dot
+        vehicle_acceleration_3 = Lambda_4*deflection_4*term_const_14 + Lambda_4*term_const_19*velocity_4 + dr_4*term_2 + r_4*term_const_14 + term_3 + term_const_17*y_t4 + term_const_18*y_t4_dot + term_const_24*theta2 + term_const_25*theta2_dot
+        vehicle_acceleration_4 = Lambda_5*deflection_5*term_const_14 + Lambda_5*term_const_19*velocity_5 + dr_5*term_2 + r_5*term_const_14 + term_3 + term_const_17*y_t5 + term_const_18*y_t5_dot + term_const_26*theta2 + term_const_27*theta2_dot
+        vehicle_acceleration_5 = term_const_28*y_1 + term_const_29*y_1_dot + term_const_30*theta1 + term_const_31*theta1_dot + term_const_32*y_t1 + term_const_33*y_t1_dot + term_const_34*y_t2 + term_const_35*y_t2_dot + term_const_36*y_t3 + term_const_37*y_t3_dot + term_const_38*theta2 + term_const_39*theta2_dot + term_const_40*y_t4 + term_const_41*y_t4_dot + term_const_42*y_t5 + term_const_43*y_t5_dot
+        vehicle_acceleration_6 = term_const_44*y_1 + term_const_45*y_1_dot + term_const_46*theta1 + term_const_47*theta1_dot + term_const_48*y_t1 + term_const_49*y_t1_dot + term_const_50*y_t2 + term_const_51*y_t2_dot + term_const_52*y_t3 + term_const_53*y_t3_dot + term_const_54*theta2 + term_const_55*theta2_dot + term_const_56*y_t4 + term_const_57*y_t4_dot + term_const_58*y_t5 + term_const_59*y_t5_dot
+        vehicle_acceleration_7 = term_const_60*y_1 + term_const_61*y_1_dot + term_const_62*theta1 + term_const_63*theta1_dot + term_const_64*y_t3 + term_const_65*y_t3_dot + term_const_66*theta2 + term_const_67*theta2_dot + term_const_68*y_t4 + term_const_69*y_t4_dot + term_const_70*y_t5 + term_const_71*y_t5_dot + term_const_72*y_t1 + term_const_73*y_t1_dot + term_const_74*y_t2 + term_const_75*y_t2_dot
+        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 + Lambda_1*r_1*term_const_77 + Lambda_1*term_0*term_const_78 + Lambda_1*term_const_76 + deflection_1*term_4*term_const_77 + term_4*term_const_78*velocity_1
+        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 + Lambda_2*r_2*term_const_79 + Lambda_2*term_1*term_const_80 + Lambda_2*term_const_81 + deflection_2*term_5*term_const_79 + term_5*term_const_80*velocity_2
+        contact_load_3 = Lambda_3*c_t3*y_t3_dot + Lambda_3*dr_3*term_6 + Lambda_3*k_t3*y_t3 + Lambda_3*r_3*term_const_83 + Lambda_3*term_const_82 + deflection_3*term_7*term_const_83 + term_7*term_const_84*velocity_3
+        contact_load_4 = Lambda_4*c_t3*y_t4_dot + Lambda_4*dr_4*term_6 + Lambda_4*k_t3*y_t4 + Lambda_4*r_4*term_const_83 + Lambda_4*term_const_85 + deflection_4*term_8*term_const_83 + term_8*term_const_84*velocity_4
+        contact_load_5 = Lambda_5*c_t3*y_t5_dot + Lambda_5*dr_5*term_6 + Lambda_5*k_t3*y_t5 + Lambda_5*r_5*term_const_83 + Lambda_5*term_const_86 + deflection_5*term_9*term_const_83 + term_9*term_const_84*velocity_5
+
+        increment_0 += 2.0 * y_t1_dot
+        increment_rate_0 += 2.0 * vehicle_acceleration_0
+        y_t1 = start_0 + half * y_t1_dot
+        y_t1_dot = start_rate_0 + half * vehicle_acceleration_0
+        increment_1 += 2.0 * y_t2_dot
+        increment_rate_1 += 2.0 * vehicle_acceleration_1
+        y_t2 = start_1 + half * y_t2_dot
+        y_t2_dot = start_rate_1 + half * vehicle_acceleration_1
+        increment_2 += 2.0 * y_t3_dot
+        increment_rate_2 += 2.0 * vehicle_acceleration_2
+        y_t3 = start_2 + half * y_t3_dot
+        y_t3_dot = start_rate_2 + half * vehicle_acceleration_2
+        increment_3 += 2.0 * y_t4_dot
+        increment_rate_3 += 2.0 * vehicle_acceleration_3
+        y_t4 = start_3 + half * y_t4_dot
+        y_t4_dot = start_rate_3 + half * vehicle_acceleration_3
+        increment_4 += 2.0 * y_t5_dot
+        increment_rate_4 += 2.0 * vehicle_acceleration_4
+        y_t5 = start_4 + half * y_t5_dot
+        y_t5_dot = start_rate_4 + half * vehicle_acceleration_4
+        increment_5 += 2.0 * y_1_dot
+        increment_rate_5 += 2.0 * vehicle_acceleration_5
+        y_1 = start_5 + half * y_1_dot
+        y_1_dot = start_rate_5 + half * vehicle_acceleration_5
+        increment_6 += 2.0 * theta1_dot
+        increment_rate_6 += 2.0 * vehicle_acceleration_6
+        theta1 = start_6 + half * theta1_dot
+        theta1_dot = start_rate_6 + half * vehicle_acceleration_6
+        increment_7 += 2.0 * theta2_dot
+        increment_rate_7 += 2.0 * vehicle_acceleration_7
+        theta2 = start_7 + half * theta2_dot
+        theta2_dot = start_rate_7 + half * vehicle_acceleration_7
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        deflection_3_0 = _splat(0.0)
+        deflection_3_1 = _splat(0.0)
+        deflection_3_2 = _splat(0.0)
+        deflection_3_3 = _splat(0.0)
+        velocity_3_0 = _splat(0.0)
+        velocity_3_1 = _splat(0.0)
+        velocity_3_2 = _splat(0.0)
+        velocity_3_3 = _splat(0.0)
+        deflection_4_0 = _splat(0.0)
+        deflection_4_1 = _splat(0.0)
+        deflection_4_2 = _splat(0.0)
+        deflection_4_3 = _splat(0.0)
+        velocity_4_0 = _splat(0.0)
+        velocity_4_1 = _splat(0.0)
+        velocity_4_2 = _splat(0.0)
+        velocity_4_3 = _splat(0.0)
+        deflection_5_0 = _splat(0.0)
+        deflection_5_1 = _splat(0.0)
+        deflection_5_2 = _splat(0.0)
+        deflection_5_3 = _splat(0.0)
+        velocity_5_0 = _splat(0.0)
+        velocity_5_1 = _splat(0.0)
+        velocity_5_2 = _splat(0.0)
+        velocity_5_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
+            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
+            deflection_3_0 = deflection_3_0 + shapes[middle + 2, j] * position
+            velocity_3_0 = velocity_3_0 + shapes[middle + 2, j] * rate
+            deflection_4_0 = deflection_4_0 + shapes[middle + 3, j] * position
+            velocity_4_0 = velocity_4_0 + shapes[middle + 3, j] * rate
+            deflection_5_0 = deflection_5_0 + shapes[middle + 4, j] * position
+            velocity_5_0 = velocity_5_0 + shapes[middle + 4, j] * rate
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
+            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
+            deflection_3_1 = deflection_3_1 + shapes[middle + 2, j] * position
+            velocity_3_1 = velocity_3_1 + shapes[middle + 2, j] * rate
+            deflection_4_1 = deflection_4_1 + shapes[middle + 3, j] * position
+            velocity_4_1 = velocity_4_1 + shapes[middle + 3, j] * rate
+            deflection_5_1 = deflection_5_1 + shapes[middle + 4, j] * position
+            velocity_5_1 = velocity_5_1 + shapes[middle + 4, j] * rate
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
+            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
+            deflection_3_2 = deflection_3_2 + shapes[middle + 2, j] * position
+            velocity_3_2 = velocity_3_2 + shapes[middle + 2, j] * rate
+            deflection_4_2 = deflection_4_2 + shapes[middle + 3, j] * position
+            velocity_4_2 = velocity_4_2 + shapes[middle + 3, j] * rate
+            deflection_5_2 = deflection_5_2 + shapes[middle + 4, j] * position
+            velocity_5_2 = velocity_5_2 + shapes[middle + 4, j] * rate
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + half * q_i_dot
+            rate = _load2(xqd, j, 0) + half * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
+            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
+            deflection_3_3 = deflection_3_3 + shapes[middle + 2, j] * position
+            velocity_3_3 = velocity_3_3 + shapes[middle + 2, j] * rate
+            deflection_4_3 = deflection_4_3 + shapes[middle + 3, j] * position
+            velocity_4_3 = velocity_4_3 + shapes[middle + 3, j] * rate
+            deflection_5_3 = deflection_5_3 + shapes[middle + 4, j] * position
+            velocity_5_3 = velocity_5_3 + shapes[middle + 4, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
+        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
+        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
+        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
+        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
+        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
+
+        u_dot = u_dot_mid
+        r_1 = road_mid_1
+        dr_1 = road_slope_mid_1
+        r_2 = road_mid_2
+        dr_2 = road_slope_mid_2
+        r_3 = road_mid_3
+        dr_3 = road_slope_mid_3
+        r_4 = road_mid_4
+        dr_4 = road_slope_mid_4
+        r_5 = road_mid_5
+        dr_5 = road_slope_mid_5
+        term_0 = dr_1*u_dot
+        term_1 = dr_2*u_dot
+        term_2 = term_const_19*u_dot
+        term_3 = term_const_15*y_1 + term_const_16*y_1_dot + term_const_22*theta1 + term_const_23*theta1_dot
+        term_4 = Lambda_1**2
+        term_5 = Lambda_2**2
+        term_6 = term_const_84*u_dot
+        term_7 = Lambda_3**2
+        term_8 = Lambda_4**2
+        term_9 = Lambda_5**2
+        vehicle_acceleration_0 = Lambda_1*deflection_1*term_const_0 + Lambda_1*term_const_5*velocity_1 + r_1*term_const_0 + term_0*term_const_5 + term_const_1*y_1 + term_const_2*y_1_dot + term_const_3*y_t1 + term_const_4*y_t1_dot
+        vehicle_acceleration_1 = Lambda_2*deflection_2*term_const_6 + Lambda_2*term_const_11*velocity_2 + r_2*term_const_6 + term_1*term_const_11 + term_const_10*y_t2_dot + term_const_12*theta1 + term_const_13*theta1_dot + term_const_7*y_1 + term_const_8*y_1_dot + term_const_9*y_t2
+        vehicle_acceleration_2 = Lambda_3*deflection_3*term_const_14 + Lambda_3*term_const_19*velocity_3 + dr_3*term_2 + r_3*term_const_14 + term_3 + term_const_17*y_t3 + term_const_18*y_t3_dot + term_const_20*theta2 + term_const_21*theta2_dot
+        vehicle_acceleration_3 = Lambda_4*deflection_4*term_const_14 + Lambda_4*term_const_19*velocity_4 + dr_4*term_2 + r_4*term_const_14 + term_3 + term_const_17*y_t4 + term_const_18*y_t4_dot + term_const_24*theta2 + term_const_25*theta2_dot
+        vehicle_acceleration_4 = Lambda_5*deflection_5*term_const_14 + Lambda_5*term_const_19*velocity_5 + dr_5*term_2 + r_5*term_const_14 + term_3 + term_const_17*y_t5 + term_const_18*y_t5_dot + term_const_26*theta2 + term_const_27*theta2_dot
+        vehicle_acceleration_5 = term_const_28*y_1 + term_const_29*y_1_dot + term_const_30*theta1 + term_const_31*theta1_dot + term_const_32*y_t1 + term_const_33*y_t1_dot + term_const_34*y_t2 + term_const_35*y_t2_dot + term_const_36*y_t3 + term_const_37*y_t3_dot + term_const_38*theta2 + term_const_39*theta2_dot + term_const_40*y_t4 + term_const_41*y_t4_dot + term_const_42*y_t5 + term_const_43*y_t5_dot
+        vehicle_acceleration_6 = term_const_44*y_1 + term_const_45*y_1_dot + term_const_46*theta1 + term_const_47*theta1_dot + term_const_48*y_t1 + term_const_49*y_t1_dot + term_const_50*y_t2 + term_const_51*y_t2_dot + term_const_52*y_t3 + term_const_53*y_t3_dot + term_const_54*theta2 + term_const_55*theta2_dot + term_const_56*y_t4 + term_const_57*y_t4_dot + term_const_58*y_t5 + term_const_59*y_t5_dot
+        vehicle_acceleration_7 = term_const_60*y_1 + term_const_61*y_1_dot + term_const_62*theta1 + term_const_63*theta1_dot + term_const_64*y_t3 + term_const_65*y_t3_dot + term_const_66*theta2 + term_const_67*theta2_dot + term_const_68*y_t4 + term_const_69*y_t4_dot + term_const_70*y_t5 + term_const_71*y_t5_dot + term_const_72*y_t1 + term_const_73*y_t1_dot + term_const_74*y_t2 + term_const_75*y_t2_dot
+        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 + Lambda_1*r_1*term_const_77 + Lambda_1*term_0*term_const_78 + Lambda_1*term_const_76 + deflection_1*term_4*term_const_77 + term_4*term_const_78*velocity_1
+        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 + Lambda_2*r_2*term_const_79 + Lambda_2*term_1*term_const_80 + Lambda_2*term_const_81 + deflection_2*term_5*term_const_79 + term_5*term_const_80*velocity_2
+        contact_load_3 = Lambda_3*c_t3*y_t3_dot + Lambda_3*dr_3*term_6 + Lambda_3*k_t3*y_t3 + Lambda_3*r_3*term_const_83 + Lambda_3*term_const_82 + deflection_3*term_7*term_const_83 + term_7*term_const_84*velocity_3
+        contact_load_4 = Lambda_4*c_t3*y_t4_dot + Lambda_4*dr_4*term_6 + Lambda_4*k_t3*y_t4 + Lambda_4*r_4*term_const_83 + Lambda_4*term_const_85 + deflection_4*term_8*term_const_83 + term_8*term_const_84*velocity_4
+        contact_load_5 = Lambda_5*c_t3*y_t5_dot + Lambda_5*dr_5*term_6 + Lambda_5*k_t3*y_t5 + Lambda_5*r_5*term_const_83 + Lambda_5*term_const_86 + deflection_5*term_9*term_const_83 + term_9*term_const_84*velocity_5
+
+        increment_0 += 2.0 * y_t1_dot
+        increment_rate_0 += 2.0 * vehicle_acceleration_0
+        y_t1 = start_0 + dt * y_t1_dot
+        y_t1_dot = start_rate_0 + dt * vehicle_acceleration_0
+        increment_1 += 2.0 * y_t2_dot
+        increment_rate_1 += 2.0 * vehicle_acceleration_1
+        y_t2 = start_1 + dt * y_t2_dot
+        y_t2_dot = start_rate_1 + dt * vehicle_acceleration_1
+        increment_2 += 2.0 * y_t3_dot
+        increment_rate_2 += 2.0 * vehicle_acceleration_2
+        y_t3 = start_2 + dt * y_t3_dot
+        y_t3_dot = start_rate_2 + dt * vehicle_acceleration_2
+        increment_3 += 2.0 * y_t4_dot
+        increment_rate_3 += 2.0 * vehicle_acceleration_3
+        y_t4 = start_3 + dt * y_t4_dot
+        y_t4_dot = start_rate_3 + dt * vehicle_acceleration_3
+        increment_4 += 2.0 * y_t5_dot
+        increment_rate_4 += 2.0 * vehicle_acceleration_4
+        y_t5 = start_4 + dt * y_t5_dot
+        y_t5_dot = start_rate_4 + dt * vehicle_acceleration_4
+        increment_5 += 2.0 * y_1_dot
+        increment_rate_5 += 2.0 * vehicle_acceleration_5
+        y_1 = start_5 + dt * y_1_dot
+        y_1_dot = start_rate_5 + dt * vehicle_acceleration_5
+        increment_6 += 2.0 * theta1_dot
+        increment_rate_6 += 2.0 * vehicle_acceleration_6
+        theta1 = start_6 + dt * theta1_dot
+        theta1_dot = start_rate_6 + dt * vehicle_acceleration_6
+        increment_7 += 2.0 * theta2_dot
+        increment_rate_7 += 2.0 * vehicle_acceleration_7
+        theta2 = start_7 + dt * theta2_dot
+        theta2_dot = start_rate_7 + dt * vehicle_acceleration_7
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        deflection_3_0 = _splat(0.0)
+        deflection_3_1 = _splat(0.0)
+        deflection_3_2 = _splat(0.0)
+        deflection_3_3 = _splat(0.0)
+        velocity_3_0 = _splat(0.0)
+        velocity_3_1 = _splat(0.0)
+        velocity_3_2 = _splat(0.0)
+        velocity_3_3 = _splat(0.0)
+        deflection_4_0 = _splat(0.0)
+        deflection_4_1 = _splat(0.0)
+        deflection_4_2 = _splat(0.0)
+        deflection_4_3 = _splat(0.0)
+        velocity_4_0 = _splat(0.0)
+        velocity_4_1 = _splat(0.0)
+        velocity_4_2 = _splat(0.0)
+        velocity_4_3 = _splat(0.0)
+        deflection_5_0 = _splat(0.0)
+        deflection_5_1 = _splat(0.0)
+        deflection_5_2 = _splat(0.0)
+        deflection_5_3 = _splat(0.0)
+        velocity_5_0 = _splat(0.0)
+        velocity_5_1 = _splat(0.0)
+        velocity_5_2 = _splat(0.0)
+        velocity_5_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
+            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
+            deflection_3_0 = deflection_3_0 + shapes[final + 2, j] * position
+            velocity_3_0 = velocity_3_0 + shapes[final + 2, j] * rate
+            deflection_4_0 = deflection_4_0 + shapes[final + 3, j] * position
+            velocity_4_0 = velocity_4_0 + shapes[final + 3, j] * rate
+            deflection_5_0 = deflection_5_0 + shapes[final + 4, j] * position
+            velocity_5_0 = velocity_5_0 + shapes[final + 4, j] * rate
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
+            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
+            deflection_3_1 = deflection_3_1 + shapes[final + 2, j] * position
+            velocity_3_1 = velocity_3_1 + shapes[final + 2, j] * rate
+            deflection_4_1 = deflection_4_1 + shapes[final + 3, j] * position
+            velocity_4_1 = velocity_4_1 + shapes[final + 3, j] * rate
+            deflection_5_1 = deflection_5_1 + shapes[final + 4, j] * position
+            velocity_5_1 = velocity_5_1 + shapes[final + 4, j] * rate
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
+            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
+            deflection_3_2 = deflection_3_2 + shapes[final + 2, j] * position
+            velocity_3_2 = velocity_3_2 + shapes[final + 2, j] * rate
+            deflection_4_2 = deflection_4_2 + shapes[final + 3, j] * position
+            velocity_4_2 = velocity_4_2 + shapes[final + 3, j] * rate
+            deflection_5_2 = deflection_5_2 + shapes[final + 4, j] * position
+            velocity_5_2 = velocity_5_2 + shapes[final + 4, j] * rate
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[middle + 0, j]
+            dphi_1 = shapes[middle + 5, j]
+            phi_2 = shapes[middle + 1, j]
+            dphi_2 = shapes[middle + 6, j]
+            phi_3 = shapes[middle + 2, j]
+            dphi_3 = shapes[middle + 7, j]
+            phi_4 = shapes[middle + 3, j]
+            dphi_4 = shapes[middle + 8, j]
+            phi_5 = shapes[middle + 4, j]
+            dphi_5 = shapes[middle + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
+            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
+            position = _load2(xq, j, 0) + dt * q_i_dot
+            rate = _load2(xqd, j, 0) + dt * mode_acceleration
+            _store2(zq, j, 0, position)
+            _store2(zqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
+            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
+            deflection_3_3 = deflection_3_3 + shapes[final + 2, j] * position
+            velocity_3_3 = velocity_3_3 + shapes[final + 2, j] * rate
+            deflection_4_3 = deflection_4_3 + shapes[final + 3, j] * position
+            velocity_4_3 = velocity_4_3 + shapes[final + 3, j] * rate
+            deflection_5_3 = deflection_5_3 + shapes[final + 4, j] * position
+            velocity_5_3 = velocity_5_3 + shapes[final + 4, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
+        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
+        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
+        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
+        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
+        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
+
+        u_dot = u_dot_end
+        r_1 = road_end_1
+        dr_1 = road_slope_end_1
+        r_2 = road_end_2
+        dr_2 = road_slope_end_2
+        r_3 = road_end_3
+        dr_3 = road_slope_end_3
+        r_4 = road_end_4
+        dr_4 = road_slope_end_4
+        r_5 = road_end_5
+        dr_5 = road_slope_end_5
+        term_0 = dr_1*u_dot
+        term_1 = dr_2*u_dot
+        term_2 = term_const_19*u_dot
+        term_3 = term_const_15*y_1 + term_const_16*y_1_dot + term_const_22*theta1 + term_const_23*theta1_dot
+        term_4 = Lambda_1**2
+        term_5 = Lambda_2**2
+        term_6 = term_const_84*u_dot
+        term_7 = Lambda_3**2
+        term_8 = Lambda_4**2
+        term_9 = Lambda_5**2
+        vehicle_acceleration_0 = Lambda_1*deflection_1*term_const_0 + Lambda_1*term_const_5*velocity_1 + r_1*term_const_0 + term_0*term_const_5 + term_const_1*y_1 + term_const_2*y_1_dot + term_const_3*y_t1 + term_const_4*y_t1_dot
+        vehicle_acceleration_1 = Lambda_2*deflection_2*term_const_6 + Lambda_2*term_const_11*velocity_2 + r_2*term_const_6 + term_1*term_const_11 + term_const_10*y_t2_dot + term_const_12*theta1 + term_const_13*theta1_dot + term_const_7*y_1 + term_const_8*y_1_dot + term_const_9*y_t2
+        vehicle_acceleration_2 = Lambda_3*deflection_3*term_const_14 + Lambda_3*term_const_19*velocity_3 + dr_3*term_2 + r_3*term_const_14 + term_3 + term_const_17*y_t3 + term_const_18*y_t3_dot + term_const_20*theta2 + term_const_21*theta2_dot
+        vehicle_acceleration_3 = Lambda_4*deflection_4*term_const_14 + Lambda_4*term_const_19*velocity_4 + dr_4*term_2 + r_4*term_const_14 + term_3 + term_const_17*y_t4 + term_const_18*y_t4_dot + term_const_24*theta2 + term_const_25*theta2_dot
+        vehicle_acceleration_4 = Lambda_5*deflection_5*term_const_14 + Lambda_5*term_const_19*velocity_5 + dr_5*term_2 + r_5*term_const_14 + term_3 + term_const_17*y_t5 + term_const_18*y_t5_dot + term_const_26*theta2 + term_const_27*theta2_dot
+        vehicle_acceleration_5 = term_const_28*y_1 + term_const_29*y_1_dot + term_const_30*theta1 + term_const_31*theta1_dot + term_const_32*y_t1 + term_const_33*y_t1_dot + term_const_34*y_t2 + term_const_35*y_t2_dot + term_const_36*y_t3 + term_const_37*y_t3_dot + term_const_38*theta2 + term_const_39*theta2_dot + term_const_40*y_t4 + term_const_41*y_t4_dot + term_const_42*y_t5 + term_const_43*y_t5_dot
+        vehicle_acceleration_6 = term_const_44*y_1 + term_const_45*y_1_dot + term_const_46*theta1 + term_const_47*theta1_dot + term_const_48*y_t1 + term_const_49*y_t1_dot + term_const_50*y_t2 + term_const_51*y_t2_dot + term_const_52*y_t3 + term_const_53*y_t3_dot + term_const_54*theta2 + term_const_55*theta2_dot + term_const_56*y_t4 + term_const_57*y_t4_dot + term_const_58*y_t5 + term_const_59*y_t5_dot
+        vehicle_acceleration_7 = term_const_60*y_1 + term_const_61*y_1_dot + term_const_62*theta1 + term_const_63*theta1_dot + term_const_64*y_t3 + term_const_65*y_t3_dot + term_const_66*theta2 + term_const_67*theta2_dot + term_const_68*y_t4 + term_const_69*y_t4_dot + term_const_70*y_t5 + term_const_71*y_t5_dot + term_const_72*y_t1 + term_const_73*y_t1_dot + term_const_74*y_t2 + term_const_75*y_t2_dot
+        contact_load_1 = Lambda_1*c_t1*y_t1_dot + Lambda_1*k_t1*y_t1 + Lambda_1*r_1*term_const_77 + Lambda_1*term_0*term_const_78 + Lambda_1*term_const_76 + deflection_1*term_4*term_const_77 + term_4*term_const_78*velocity_1
+        contact_load_2 = Lambda_2*c_t2*y_t2_dot + Lambda_2*k_t2*y_t2 + Lambda_2*r_2*term_const_79 + Lambda_2*term_1*term_const_80 + Lambda_2*term_const_81 + deflection_2*term_5*term_const_79 + term_5*term_const_80*velocity_2
+        contact_load_3 = Lambda_3*c_t3*y_t3_dot + Lambda_3*dr_3*term_6 + Lambda_3*k_t3*y_t3 + Lambda_3*r_3*term_const_83 + Lambda_3*term_const_82 + deflection_3*term_7*term_const_83 + term_7*term_const_84*velocity_3
+        contact_load_4 = Lambda_4*c_t3*y_t4_dot + Lambda_4*dr_4*term_6 + Lambda_4*k_t3*y_t4 + Lambda_4*r_4*term_const_83 + Lambda_4*term_const_85 + deflection_4*term_8*term_const_83 + term_8*term_const_84*velocity_4
+        contact_load_5 = Lambda_5*c_t3*y_t5_dot + Lambda_5*dr_5*term_6 + Lambda_5*k_t3*y_t5 + Lambda_5*r_5*term_const_83 + Lambda_5*term_const_86 + deflection_5*term_9*term_const_83 + term_9*term_const_84*velocity_5
+
+        start_0 = start_0 + sixth * (increment_0 + y_t1_dot)
+        start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
+        y_t1 = start_0
+        y_t1_dot = start_rate_0
+        start_1 = start_1 + sixth * (increment_1 + y_t2_dot)
+        start_rate_1 = start_rate_1 + sixth * (increment_rate_1 + vehicle_acceleration_1)
+        y_t2 = start_1
+        y_t2_dot = start_rate_1
+        start_2 = start_2 + sixth * (increment_2 + y_t3_dot)
+        start_rate_2 = start_rate_2 + sixth * (increment_rate_2 + vehicle_acceleration_2)
+        y_t3 = start_2
+        y_t3_dot = start_rate_2
+        start_3 = start_3 + sixth * (increment_3 + y_t4_dot)
+        start_rate_3 = start_rate_3 + sixth * (increment_rate_3 + vehicle_acceleration_3)
+        y_t4 = start_3
+        y_t4_dot = start_rate_3
+        start_4 = start_4 + sixth * (increment_4 + y_t5_dot)
+        start_rate_4 = start_rate_4 + sixth * (increment_rate_4 + vehicle_acceleration_4)
+        y_t5 = start_4
+        y_t5_dot = start_rate_4
+        start_5 = start_5 + sixth * (increment_5 + y_1_dot)
+        start_rate_5 = start_rate_5 + sixth * (increment_rate_5 + vehicle_acceleration_5)
+        y_1 = start_5
+        y_1_dot = start_rate_5
+        start_6 = start_6 + sixth * (increment_6 + theta1_dot)
+        start_rate_6 = start_rate_6 + sixth * (increment_rate_6 + vehicle_acceleration_6)
+        theta1 = start_6
+        theta1_dot = start_rate_6
+        start_7 = start_7 + sixth * (increment_7 + theta2_dot)
+        start_rate_7 = start_rate_7 + sixth * (increment_rate_7 + vehicle_acceleration_7)
+        theta2 = start_7
+        theta2_dot = start_rate_7
+
+        deflection_1_0 = _splat(0.0)
+        deflection_1_1 = _splat(0.0)
+        deflection_1_2 = _splat(0.0)
+        deflection_1_3 = _splat(0.0)
+        velocity_1_0 = _splat(0.0)
+        velocity_1_1 = _splat(0.0)
+        velocity_1_2 = _splat(0.0)
+        velocity_1_3 = _splat(0.0)
+        deflection_2_0 = _splat(0.0)
+        deflection_2_1 = _splat(0.0)
+        deflection_2_2 = _splat(0.0)
+        deflection_2_3 = _splat(0.0)
+        velocity_2_0 = _splat(0.0)
+        velocity_2_1 = _splat(0.0)
+        velocity_2_2 = _splat(0.0)
+        velocity_2_3 = _splat(0.0)
+        deflection_3_0 = _splat(0.0)
+        deflection_3_1 = _splat(0.0)
+        deflection_3_2 = _splat(0.0)
+        deflection_3_3 = _splat(0.0)
+        velocity_3_0 = _splat(0.0)
+        velocity_3_1 = _splat(0.0)
+        velocity_3_2 = _splat(0.0)
+        velocity_3_3 = _splat(0.0)
+        deflection_4_0 = _splat(0.0)
+        deflection_4_1 = _splat(0.0)
+        deflection_4_2 = _splat(0.0)
+        deflection_4_3 = _splat(0.0)
+        velocity_4_0 = _splat(0.0)
+        velocity_4_1 = _splat(0.0)
+        velocity_4_2 = _splat(0.0)
+        velocity_4_3 = _splat(0.0)
+        deflection_5_0 = _splat(0.0)
+        deflection_5_1 = _splat(0.0)
+        deflection_5_2 = _splat(0.0)
+        deflection_5_3 = _splat(0.0)
+        velocity_5_0 = _splat(0.0)
+        velocity_5_1 = _splat(0.0)
+        velocity_5_2 = _splat(0.0)
+        velocity_5_3 = _splat(0.0)
+        for block in range(0, npad, LANES):
+            j = block + 0
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 5, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 6, j]
+            phi_3 = shapes[final + 2, j]
+            dphi_3 = shapes[final + 7, j]
+            phi_4 = shapes[final + 3, j]
+            dphi_4 = shapes[final + 8, j]
+            phi_5 = shapes[final + 4, j]
+            dphi_5 = shapes[final + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
+            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
+            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
+            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
+            deflection_3_0 = deflection_3_0 + shapes[final + 2, j] * position
+            velocity_3_0 = velocity_3_0 + shapes[final + 2, j] * rate
+            deflection_4_0 = deflection_4_0 + shapes[final + 3, j] * position
+            velocity_4_0 = velocity_4_0 + shapes[final + 3, j] * rate
+            deflection_5_0 = deflection_5_0 + shapes[final + 4, j] * position
+            velocity_5_0 = velocity_5_0 + shapes[final + 4, j] * rate
+            j = block + 1
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 5, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 6, j]
+            phi_3 = shapes[final + 2, j]
+            dphi_3 = shapes[final + 7, j]
+            phi_4 = shapes[final + 3, j]
+            dphi_4 = shapes[final + 8, j]
+            phi_5 = shapes[final + 4, j]
+            dphi_5 = shapes[final + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
+            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
+            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
+            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
+            deflection_3_1 = deflection_3_1 + shapes[final + 2, j] * position
+            velocity_3_1 = velocity_3_1 + shapes[final + 2, j] * rate
+            deflection_4_1 = deflection_4_1 + shapes[final + 3, j] * position
+            velocity_4_1 = velocity_4_1 + shapes[final + 3, j] * rate
+            deflection_5_1 = deflection_5_1 + shapes[final + 4, j] * position
+            velocity_5_1 = velocity_5_1 + shapes[final + 4, j] * rate
+            j = block + 2
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 5, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 6, j]
+            phi_3 = shapes[final + 2, j]
+            dphi_3 = shapes[final + 7, j]
+            phi_4 = shapes[final + 3, j]
+            dphi_4 = shapes[final + 8, j]
+            phi_5 = shapes[final + 4, j]
+            dphi_5 = shapes[final + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
+            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
+            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
+            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
+            deflection_3_2 = deflection_3_2 + shapes[final + 2, j] * position
+            velocity_3_2 = velocity_3_2 + shapes[final + 2, j] * rate
+            deflection_4_2 = deflection_4_2 + shapes[final + 3, j] * position
+            velocity_4_2 = velocity_4_2 + shapes[final + 3, j] * rate
+            deflection_5_2 = deflection_5_2 + shapes[final + 4, j] * position
+            velocity_5_2 = velocity_5_2 + shapes[final + 4, j] * rate
+            j = block + 3
+            q_i = _load2(zq, j, 0)
+            q_i_dot = _load2(zqd, j, 0)
+            omega2_i = _load2(omega2, j, 0)
+            damping_i = _load2(damping, j, 0)
+            phi_1 = shapes[final + 0, j]
+            dphi_1 = shapes[final + 5, j]
+            phi_2 = shapes[final + 1, j]
+            dphi_2 = shapes[final + 6, j]
+            phi_3 = shapes[final + 2, j]
+            dphi_3 = shapes[final + 7, j]
+            phi_4 = shapes[final + 3, j]
+            dphi_4 = shapes[final + 8, j]
+            phi_5 = shapes[final + 4, j]
+            dphi_5 = shapes[final + 9, j]
+            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
+            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
+            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
+            _store2(xq, j, 0, position)
+            _store2(xqd, j, 0, rate)
+            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
+            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
+            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
+            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
+            deflection_3_3 = deflection_3_3 + shapes[final + 2, j] * position
+            velocity_3_3 = velocity_3_3 + shapes[final + 2, j] * rate
+            deflection_4_3 = deflection_4_3 + shapes[final + 3, j] * position
+            velocity_4_3 = velocity_4_3 + shapes[final + 3, j] * rate
+            deflection_5_3 = deflection_5_3 + shapes[final + 4, j] * position
+            velocity_5_3 = velocity_5_3 + shapes[final + 4, j] * rate
+        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
+        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
+        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
+        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
+        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
+        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
+        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
+        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
+
+        bad = False
+        for c in range(CASES):
+            bad = bad | (not (abs(_lane(start_0, c)) <= limits[c, 0]))
+            bad = bad | (not (abs(_lane(start_rate_0, c)) <= limits[c, nq + 0]))
+            bad = bad | (not (abs(_lane(start_1, c)) <= limits[c, 1]))
+            bad = bad | (not (abs(_lane(start_rate_1, c)) <= limits[c, nq + 1]))
+            bad = bad | (not (abs(_lane(start_2, c)) <= limits[c, 2]))
+            bad = bad | (not (abs(_lane(start_rate_2, c)) <= limits[c, nq + 2]))
+            bad = bad | (not (abs(_lane(start_3, c)) <= limits[c, 3]))
+            bad = bad | (not (abs(_lane(start_rate_3, c)) <= limits[c, nq + 3]))
+            bad = bad | (not (abs(_lane(start_4, c)) <= limits[c, 4]))
+            bad = bad | (not (abs(_lane(start_rate_4, c)) <= limits[c, nq + 4]))
+            bad = bad | (not (abs(_lane(start_5, c)) <= limits[c, 5]))
+            bad = bad | (not (abs(_lane(start_rate_5, c)) <= limits[c, nq + 5]))
+            bad = bad | (not (abs(_lane(start_6, c)) <= limits[c, 6]))
+            bad = bad | (not (abs(_lane(start_rate_6, c)) <= limits[c, nq + 6]))
+            bad = bad | (not (abs(_lane(start_7, c)) <= limits[c, 7]))
+            bad = bad | (not (abs(_lane(start_rate_7, c)) <= limits[c, nq + 7]))
+            for j in range(n_modes):
+                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
+                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
+        if bad:
+            return s + 1
+        first, final = final, first
+    return -1
+
+
 # --- many crossings per call (vbi sweep): metrics only, no histories ----------------
 
 #: RK4 steps per call of rk4 inside crossing_metrics (rows of its history buffers)
@@ -3197,40 +4757,41 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     Returns -1, or the index of the first step whose state is not finite (metrics nan), or
     -2 (too many tyre switches).
     """
-    n = state0.shape[0]
+    n = state0.shape[-1]
     nq = n // 2
     n_modes = nq - N_VEHICLE
     n_steps = time.shape[0] - 1
     n_weighted = weighted.shape[0]
     n_sections = sos.shape[1]
     n_probes = probes.shape[0]
-    n_all = int(bridge[1])
     window = min(WINDOW_STEPS, n_steps)
-    states = numpy.empty((window + 1, n))
-    accelerations = numpy.empty((window + 1, nq))
-    forces = numpy.empty((window + 1, 5))
+    states = numpy.empty((window + 1, 1 * n))
+    accelerations = numpy.empty((window + 1, 1 * nq))
+    forces = numpy.empty((window + 1, 1 * 5))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics
-    peak = numpy.zeros(N_VEHICLE)
-    square = numpy.zeros(N_VEHICLE)
-    filter_state = numpy.zeros((n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros(n_weighted)
-    weighted_fourth = numpy.zeros(n_weighted)
-    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    # running metrics, a row per case
+    peak = numpy.zeros((1, N_VEHICLE))
+    square = numpy.zeros((1, N_VEHICLE))
+    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((1, n_weighted))
+    weighted_fourth = numpy.zeros((1, n_weighted))
+    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros(n_probes)
-    static_peak = numpy.zeros(n_probes)
-    if with_static:
+    deflection_peak = numpy.zeros((1, n_probes))
+    static_peak = numpy.zeros((1, n_probes))
+    for c in range(1):
+        if not with_static:
+            continue
         # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
         smooth = numpy.zeros(6)
         smooth[1] = 1.0
         static = numpy.empty(5)
         outputs(0.0, numpy.zeros(n), params, bridge, smooth, numpy.zeros(N_CONTACTS),
                 numpy.ones(N_CONTACTS), static)
-        static_peaks(time, params, bridge, probes, static, static_peak)
+        static_peaks(time, params, bridge, probes, static, static_peak[c])
     x = state0.copy()
     start = 0
     while True:
@@ -3251,28 +4812,29 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for r in range(m + 1 if last else m):
-            for j in range(N_VEHICLE):
-                a_j = accelerations[r, j]
-                peak[j] = max(peak[j], abs(a_j))
-                square[j] += a_j * a_j
-            for w in range(n_weighted):
-                x_cur = accelerations[r, weighted[w]]
-                for s in range(n_sections):
-                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
-                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                             + filter_state[w, s, 1])
-                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                    x_cur = x_new
-                weighted_square[w] += x_cur * x_cur
-                weighted_fourth[w] += x_cur ** 4
-            for k in range(N_CONTACTS):
-                lowest[k] = min(lowest[k], forces[r, k])
-            for o in range(n_probes):
-                y = 0.0
-                for j in range(n_modes):
-                    y += probes[o, j] * states[r, N_VEHICLE + j]
-                deflection_peak[o] = max(deflection_peak[o], abs(y))
+        for c in range(1):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, 1 * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, 1 * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
         if last:
             break
         for i in range(n):
@@ -3282,28 +4844,30 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
         if contact[k] == 0.0:  # still off the road at the end
             airborne_time[k] += time[n_steps] - left_road[k]
     samples = n_steps + 1
-    i = 0
-    for j in range(N_VEHICLE):
-        metrics[i] = peak[j]
-        i += 1
-    for j in range(N_VEHICLE):
-        metrics[i] = numpy.sqrt(square[j] / samples)
-        i += 1
-    for w in range(n_weighted):
-        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
-        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
-        i += 2
-    for k in range(N_CONTACTS):
-        metrics[i] = lowest[k]
-        metrics[i + N_CONTACTS] = lift_offs[k]
-        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
-        i += 1
-    i += 2 * N_CONTACTS
-    for o in range(n_probes):
-        metrics[i] = deflection_peak[o]
-        if with_static:
-            metrics[i + 1] = static_peak[o]
-        i += 2
+    for c in range(1):
+        out = metrics
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static:
+                out[i + 1] = static_peak[c, o]
+            i += 2
     return -1
 
 
@@ -3313,33 +4877,34 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     """crossing_metrics with every tyre on the road (not unilateral): the same numbers,
     through rk4_bonded alone (what rk4 runs then), so rk4's general loop for flying tyres
     and kernel.outputs are not compiled for it (vbi.batch calls it for bonded cases)."""
-    n = state0.shape[0]
+    n = state0.shape[-1]
     nq = n // 2
     n_modes = nq - N_VEHICLE
     n_steps = time.shape[0] - 1
     n_weighted = weighted.shape[0]
     n_sections = sos.shape[1]
     n_probes = probes.shape[0]
-    n_all = int(bridge[1])
     window = min(WINDOW_STEPS, n_steps)
-    states = numpy.empty((window + 1, n))
-    accelerations = numpy.empty((window + 1, nq))
-    forces = numpy.empty((window + 1, 5))
+    states = numpy.empty((window + 1, 1 * n))
+    accelerations = numpy.empty((window + 1, 1 * nq))
+    forces = numpy.empty((window + 1, 1 * 5))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics
-    peak = numpy.zeros(N_VEHICLE)
-    square = numpy.zeros(N_VEHICLE)
-    filter_state = numpy.zeros((n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros(n_weighted)
-    weighted_fourth = numpy.zeros(n_weighted)
-    lowest = numpy.full(N_CONTACTS, numpy.inf)
+    # running metrics, a row per case
+    peak = numpy.zeros((1, N_VEHICLE))
+    square = numpy.zeros((1, N_VEHICLE))
+    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((1, n_weighted))
+    weighted_fourth = numpy.zeros((1, n_weighted))
+    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros(n_probes)
-    static_peak = numpy.zeros(n_probes)
-    if with_static:
+    deflection_peak = numpy.zeros((1, n_probes))
+    static_peak = numpy.zeros((1, n_probes))
+    for c in range(1):
+        if not with_static:
+            continue
         # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
         smooth = numpy.zeros(6)
         smooth[1] = 1.0
@@ -3352,7 +4917,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                    numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
                    numpy.empty((2, N_VEHICLE)), rest)
         static = rest[0]
-        static_peaks(time, params, bridge, probes, static, static_peak)
+        static_peaks(time, params, bridge, probes, static, static_peak[c])
     x = state0.copy()
     start = 0
     while True:
@@ -3373,28 +4938,29 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for r in range(m + 1 if last else m):
-            for j in range(N_VEHICLE):
-                a_j = accelerations[r, j]
-                peak[j] = max(peak[j], abs(a_j))
-                square[j] += a_j * a_j
-            for w in range(n_weighted):
-                x_cur = accelerations[r, weighted[w]]
-                for s in range(n_sections):
-                    x_new = sos[w, s, 0] * x_cur + filter_state[w, s, 0]
-                    filter_state[w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                             + filter_state[w, s, 1])
-                    filter_state[w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                    x_cur = x_new
-                weighted_square[w] += x_cur * x_cur
-                weighted_fourth[w] += x_cur ** 4
-            for k in range(N_CONTACTS):
-                lowest[k] = min(lowest[k], forces[r, k])
-            for o in range(n_probes):
-                y = 0.0
-                for j in range(n_modes):
-                    y += probes[o, j] * states[r, N_VEHICLE + j]
-                deflection_peak[o] = max(deflection_peak[o], abs(y))
+        for c in range(1):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, 1 * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, 1 * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
         if last:
             break
         for i in range(n):
@@ -3404,28 +4970,162 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
         if contact[k] == 0.0:  # still off the road at the end
             airborne_time[k] += time[n_steps] - left_road[k]
     samples = n_steps + 1
-    i = 0
-    for j in range(N_VEHICLE):
-        metrics[i] = peak[j]
-        i += 1
-    for j in range(N_VEHICLE):
-        metrics[i] = numpy.sqrt(square[j] / samples)
-        i += 1
-    for w in range(n_weighted):
-        metrics[i] = numpy.sqrt(weighted_square[w] / samples)
-        metrics[i + 1] = (weighted_fourth[w] / fs_hz) ** 0.25
-        i += 2
+    for c in range(1):
+        out = metrics
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static:
+                out[i + 1] = static_peak[c, o]
+            i += 2
+    return -1
+
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FASTMATH)
+def crossing_metrics_bonded_cases(time, state0, params, bridges, probes, road, limits, sos,
+                                  fs_hz, weighted, with_static, metrics):
+    """crossing_metrics_bonded of CASES cases at once through rk4_bonded_cases (the cases
+    and arrays as there: state0, params, bridges, road and limits a row per case; the grid,
+    the output points' shapes probes, the weighting sos and fs_hz shared); metrics[c] and
+    with_static[c] case c's. Each case's metrics are crossing_metrics_bonded's bit for
+    bit. Returns -1, or (metrics nan) 1 + the first step after which any case's state
+    left its limits: the caller then integrates the cases one by one."""
+    n = state0.shape[-1]
+    nq = n // 2
+    n_modes = nq - N_VEHICLE
+    n_steps = time.shape[0] - 1
+    n_weighted = weighted.shape[0]
+    n_sections = sos.shape[1]
+    n_probes = probes.shape[0]
+    bridge = bridges[0]
+    window = min(WINDOW_STEPS, n_steps)
+    states = numpy.empty((window + 1, CASES * n))
+    accelerations = numpy.empty((window + 1, CASES * nq))
+    forces = numpy.empty((window + 1, CASES * 5))
+    events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
+    contact = numpy.ones(N_CONTACTS)
+    # running metrics, a row per case
+    peak = numpy.zeros((CASES, N_VEHICLE))
+    square = numpy.zeros((CASES, N_VEHICLE))
+    filter_state = numpy.zeros((CASES, n_weighted, n_sections, 2))
+    weighted_square = numpy.zeros((CASES, n_weighted))
+    weighted_fourth = numpy.zeros((CASES, n_weighted))
+    lowest = numpy.full((CASES, N_CONTACTS), numpy.inf)
+    lift_offs = numpy.zeros(N_CONTACTS)
+    airborne_time = numpy.zeros(N_CONTACTS)
+    left_road = numpy.zeros(N_CONTACTS)
+    deflection_peak = numpy.zeros((CASES, n_probes))
+    static_peak = numpy.zeros((CASES, n_probes))
+    for c in range(CASES):
+        if not with_static[c]:
+            continue
+        # static contact forces: vehicle at rest in static equilibrium, smooth road, off the bridge
+        smooth = numpy.zeros(6)
+        smooth[1] = 1.0
+        # (X = 0 on the road alone, no modes: a zero-length step of rk4_bonded, as
+        # Crossing.static_contact_forces)
+        alone = numpy.zeros(HEADER)
+        alone[0] = bridge[0]
+        rest = numpy.zeros((2, 5))
+        rk4_bonded(numpy.zeros(2), numpy.zeros(2 * N_VEHICLE), params[c], alone, smooth,
+                   numpy.full(2 * N_VEHICLE, numpy.inf), numpy.empty((2, 2 * N_VEHICLE)),
+                   numpy.empty((2, N_VEHICLE)), rest)
+        static = rest[0]
+        static_peaks(time, params[c], bridges[c], probes, static, static_peak[c])
+    x = state0.copy()
+    start = 0
+    while True:
+        m = min(window, n_steps - start)
+        last = start + m == n_steps
+        events[:, 0] = numpy.nan
+        failed = rk4_bonded_cases(time[start:start + m + 1], x, params, bridges, road, limits,
+                                  states[:m + 1], accelerations[:m + 1], forces[:m + 1])
+        if failed != -1:
+            metrics[:] = numpy.nan
+            return failed if failed < 0 else start + failed
+        for e in range(WINDOW_EVENTS):
+            if not numpy.isfinite(events[e, 0]):
+                break
+            k = int(events[e, 1])
+            if events[e, 2] < 0.0:
+                lift_offs[k] += 1.0
+                left_road[k] = events[e, 0]
+            else:
+                airborne_time[k] += events[e, 0] - left_road[k]
+        for c in range(CASES):
+            for r in range(m + 1 if last else m):
+                for j in range(N_VEHICLE):
+                    a_j = accelerations[r, CASES * j + c]
+                    peak[c, j] = max(peak[c, j], abs(a_j))
+                    square[c, j] += a_j * a_j
+                for w in range(n_weighted):
+                    x_cur = accelerations[r, CASES * weighted[w] + c]
+                    for s in range(n_sections):
+                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
+                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                                    + filter_state[c, w, s, 1])
+                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                        x_cur = x_new
+                    weighted_square[c, w] += x_cur * x_cur
+                    weighted_fourth[c, w] += x_cur ** 4
+                for k in range(N_CONTACTS):
+                    lowest[c, k] = min(lowest[c, k], forces[r, CASES * k + c])
+                for o in range(n_probes):
+                    y = 0.0
+                    for j in range(n_modes):
+                        y += probes[o, j] * states[r, CASES * (N_VEHICLE + j) + c]
+                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
+        if last:
+            break
+        for c in range(CASES):
+            for i in range(n):
+                x[c, i] = states[m, CASES * i + c]
+        start += m
     for k in range(N_CONTACTS):
-        metrics[i] = lowest[k]
-        metrics[i + N_CONTACTS] = lift_offs[k]
-        metrics[i + 2 * N_CONTACTS] = airborne_time[k]
-        i += 1
-    i += 2 * N_CONTACTS
-    for o in range(n_probes):
-        metrics[i] = deflection_peak[o]
-        if with_static:
-            metrics[i + 1] = static_peak[o]
-        i += 2
+        if contact[k] == 0.0:  # still off the road at the end
+            airborne_time[k] += time[n_steps] - left_road[k]
+    samples = n_steps + 1
+    for c in range(CASES):
+        out = metrics[c]
+        i = 0
+        for j in range(N_VEHICLE):
+            out[i] = peak[c, j]
+            i += 1
+        for j in range(N_VEHICLE):
+            out[i] = numpy.sqrt(square[c, j] / samples)
+            i += 1
+        for w in range(n_weighted):
+            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
+            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            i += 2
+        for k in range(N_CONTACTS):
+            out[i] = lowest[c, k]
+            out[i + N_CONTACTS] = lift_offs[k]
+            out[i + 2 * N_CONTACTS] = airborne_time[k]
+            i += 1
+        i += 2 * N_CONTACTS
+        for o in range(n_probes):
+            out[i] = deflection_peak[c, o]
+            if with_static[c]:
+                out[i + 1] = static_peak[c, o]
+            i += 2
     return -1
 
 

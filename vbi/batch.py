@@ -256,6 +256,43 @@ def _static_representatives(kernel, arguments) -> np.ndarray:
     return first
 
 
+def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
+    """Cases of packed arguments that one call of the kernel's rk4_bonded_cases can take
+    together, in groups of 2 to kernel.CASES (in order), and the rest, one by one: bonded
+    tyres on the same time grid, SHARED_PARAMETERS (the motion and the contacts' offsets),
+    bridge mode shapes (the bridge arrays but for omega^2 and damping), output points,
+    sampling rate and state size, and road tables of one length, start and step."""
+    (times, time_start, _, state_start, params, bridges, bridge_start, probes, probe_start,
+     roads, road_start, _, unilateral, _, fs_hz) = arguments[:15]
+    if not hasattr(kernel, "rk4_bonded_cases"):
+        return [], list(range(len(params)))
+    shared = [kernel.PARAMETER_NAMES.index(p) for p in kernel.SHARED_PARAMETERS]
+    header = kernel.HEADER
+    alike = {}
+    alone = []
+    for i in range(len(params)):
+        if not bonded(kernel, unilateral[i]):
+            alone.append(i)
+            continue
+        bridge = bridges[bridge_start[i]:bridge_start[i + 1]]
+        modes = int(bridge[1])
+        road = roads[road_start[i]:road_start[i + 1]]
+        key = (times[time_start[i]:time_start[i + 1]].tobytes(), params[i, shared].tobytes(),
+               bridge[:header].tobytes(), bridge[header + 2 * modes:].tobytes(),
+               probes[probe_start[i]:probe_start[i + 1]].tobytes(), fs_hz[i],
+               state_start[i + 1] - state_start[i], road.size, road[0], road[1])
+        alike.setdefault(key, []).append(i)
+    groups = []
+    for members in alike.values():
+        for g in range(0, len(members), kernel.CASES):
+            group = members[g:g + kernel.CASES]
+            if len(group) > 1:
+                groups.append(group)
+            else:
+                alone.extend(group)
+    return groups, sorted(alone)
+
+
 def integrate(kernel, arguments) -> np.ndarray:
     """The kernel's crossing_metrics for each case of packed arguments (those of its
     rk4_batch, the same numbers; crossing_metrics_bonded for bonded tyres where the model
@@ -270,16 +307,19 @@ def integrate(kernel, arguments) -> np.ndarray:
 
     first = _static_representatives(kernel, arguments)
 
-    def one(i):
-        with_static = first[i] == i
+    def case_of(i):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - kernel.N_VEHICLE
         rows = (probe_start[i + 1] - probe_start[i]) // max(n_modes, 1)
-        case = (times[time_start[i]:time_start[i + 1]],
+        return (times[time_start[i]:time_start[i + 1]],
                 states0[state_start[i]:state_start[i + 1]], params[i],
                 bridges[bridge_start[i]:bridge_start[i + 1]],
                 probes[probe_start[i]:probe_start[i + 1]].reshape((rows, n_modes)),
                 roads[road_start[i]:road_start[i + 1]],
                 limits[state_start[i]:state_start[i + 1]])
+
+    def one(i):
+        with_static = first[i] == i
+        case = case_of(i)
         if bonded(kernel, unilateral[i]):  # as vbi.kernels.rk4 decides
             failed[i] = kernel.crossing_metrics_bonded(*case, sos[i], fs_hz[i], weighted,
                                                        with_static, metrics[i])
@@ -287,7 +327,30 @@ def integrate(kernel, arguments) -> np.ndarray:
             failed[i] = kernel.crossing_metrics(*case, unilateral[i], sos[i], fs_hz[i],
                                                 weighted, with_static, metrics[i])
 
-    _map(one, range(len(params)), min(numba.get_num_threads(), len(params)))
+    def together(members):
+        """CASES cases in one call of crossing_metrics_bonded_cases (padded with copies of
+        the last; the copies' metrics dropped); one by one if any fails."""
+        lanes = list(members) + [members[-1]] * (kernel.CASES - len(members))
+        cases = [case_of(i) for i in lanes]
+        out = np.zeros((kernel.CASES, metrics.shape[1]))
+        with_static = np.array([first[i] == i for i in members]
+                               + [False] * (kernel.CASES - len(members)))
+        time, _, _, _, shapes, _, _ = cases[0]
+        status = kernel.crossing_metrics_bonded_cases(
+            time, np.array([c[1] for c in cases]), np.array([c[2] for c in cases]),
+            np.array([c[3] for c in cases]), shapes, np.stack([c[5] for c in cases], axis=1),
+            np.array([c[6] for c in cases]), sos[members[0]], fs_hz[members[0]], weighted,
+            with_static, out)
+        if status != -1:
+            for i in members:
+                one(i)
+            return
+        metrics[members] = out[:len(members)]
+        failed[members] = -1
+
+    groups, alone = _lane_groups(kernel, arguments)
+    work = [(together, g) for g in groups] + [(one, i) for i in alone]
+    _map(lambda item: item[0](item[1]), work, min(numba.get_num_threads(), len(work)))
     shared = np.flatnonzero(first != np.arange(len(first)))
     if shared.size:  # the static peaks of their first case of the same configuration
         n_modes = (state_start[1] - state_start[0]) // 2 - kernel.N_VEHICLE
