@@ -1,4 +1,4 @@
-# vbi-generated: sha256=1ef4ddc7532b9fc330082998e9a4e5cda64315481d864d5db162c3fee736ea1c
+# vbi-generated: sha256=dd3a9b8034066232d36b492c64849cecfbe769875e41d86fa3f321d5bbcc2922
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "1ef4ddc7532b9fc330082998e9a4e5cda64315481d864d5db162c3fee736ea1c"
+INPUT_HASH = "dd3a9b8034066232d36b492c64849cecfbe769875e41d86fa3f321d5bbcc2922"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -947,16 +947,16 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
     # running metrics, a row per case
-    peak = numpy.zeros((1, N_VEHICLE))
-    square = numpy.zeros((1, N_VEHICLE))
-    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros((1, n_weighted))
-    weighted_fourth = numpy.zeros((1, n_weighted))
-    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
+    peak = numpy.zeros((N_VEHICLE, 1))
+    square = numpy.zeros((N_VEHICLE, 1))
+    filter_state = numpy.zeros((2 * n_weighted * n_sections, 1))
+    weighted_square = numpy.zeros((n_weighted, 1))
+    weighted_fourth = numpy.zeros((n_weighted, 1))
+    lowest = numpy.full((N_CONTACTS, 1), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros((1, n_probes))
+    deflection_peak = numpy.zeros((n_probes, 1))
     static_peak = numpy.zeros((1, n_probes))
     for c in range(1):
         if not with_static:
@@ -988,29 +988,29 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for c in range(1):
-            for r in range(m + 1 if last else m):
-                for j in range(N_VEHICLE):
-                    a_j = accelerations[r, 1 * j + c]
-                    peak[c, j] = max(peak[c, j], abs(a_j))
-                    square[c, j] += a_j * a_j
-                for w in range(n_weighted):
-                    x_cur = accelerations[r, 1 * weighted[w] + c]
-                    for s in range(n_sections):
-                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
-                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                                    + filter_state[c, w, s, 1])
-                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                        x_cur = x_new
-                    weighted_square[c, w] += x_cur * x_cur
-                    weighted_fourth[c, w] += x_cur ** 4
-                for k in range(N_CONTACTS):
-                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
-                for o in range(n_probes):
-                    y = 0.0
-                    for j in range(n_modes):
-                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
-                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
+        for r in range(m + 1 if last else m):
+            for j in range(N_VEHICLE):
+                a_j = accelerations[r, j]
+                peak[j, 0] = max(peak[j, 0], abs(a_j))
+                square[j, 0] += a_j * a_j
+            for w in range(n_weighted):
+                x_cur = accelerations[r, weighted[w]]
+                for s in range(n_sections):
+                    row = 2 * (w * n_sections + s)
+                    x_new = sos[w, s, 0] * x_cur + filter_state[row, 0]
+                    filter_state[row, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                            + filter_state[row + 1, 0])
+                    filter_state[row + 1, 0] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                    x_cur = x_new
+                weighted_square[w, 0] += x_cur * x_cur
+                weighted_fourth[w, 0] += x_cur ** 4
+            for k in range(N_CONTACTS):
+                lowest[k, 0] = min(lowest[k, 0], forces[r, k])
+            for o in range(n_probes):
+                y = 0.0
+                for j in range(n_modes):
+                    y += probes[o, j] * states[r, N_VEHICLE + j]
+                deflection_peak[o, 0] = max(deflection_peak[o, 0], abs(y))
         if last:
             break
         for i in range(n):
@@ -1024,23 +1024,23 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
         out = metrics
         i = 0
         for j in range(N_VEHICLE):
-            out[i] = peak[c, j]
+            out[i] = peak[j, c]
             i += 1
         for j in range(N_VEHICLE):
-            out[i] = numpy.sqrt(square[c, j] / samples)
+            out[i] = numpy.sqrt(square[j, c] / samples)
             i += 1
         for w in range(n_weighted):
-            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
-            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            out[i] = numpy.sqrt(weighted_square[w, c] / samples)
+            out[i + 1] = (weighted_fourth[w, c] / fs_hz) ** 0.25
             i += 2
         for k in range(N_CONTACTS):
-            out[i] = lowest[c, k]
+            out[i] = lowest[k, c]
             out[i + N_CONTACTS] = lift_offs[k]
             out[i + 2 * N_CONTACTS] = airborne_time[k]
             i += 1
         i += 2 * N_CONTACTS
         for o in range(n_probes):
-            out[i] = deflection_peak[c, o]
+            out[i] = deflection_peak[o, c]
             if with_static:
                 out[i + 1] = static_peak[c, o]
             i += 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e67f4a2a3a7c76500d14156b975a8b9c7c0acc963fc24895357793f7c7ed30af
+# vbi-generated: sha256=3417cbcd40dad5f1183a9dbeaf9a3f8e986001798a1e337bd29acc14177a1bbe
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "e67f4a2a3a7c76500d14156b975a8b9c7c0acc963fc24895357793f7c7ed30af"
+INPUT_HASH = "3417cbcd40dad5f1183a9dbeaf9a3f8e986001798a1e337bd29acc14177a1bbe"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -2079,6 +2079,33 @@ def _lane(typingctx, v, i):
     def codegen(context, builder, sig, args):
         return builder.extract_element(args[0], builder.trunc(args[1], ir.IntType(32)))
     return numba.types.float64(v, numba.types.intp), codegen
+
+
+@intrinsic
+def _abs(typingctx, v):
+    """|v| lane by lane (llvm.fabs, as numba's abs of a float)"""
+    def codegen(context, builder, sig, args):
+        fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
+                                              f"llvm.fabs.v{LANES}f64")
+        return builder.call(fabs, [args[0]])
+    return _LANES(v), codegen
+
+
+def _select(comparison):
+    def select(typingctx, accumulator, value):
+        """numba's max / min of two floats lane by lane: value where value > / < accumulator
+        (ordered: a NaN value keeps the accumulator), else the accumulator"""
+        def codegen(context, builder, sig, args):
+            accumulator, value = args
+            return builder.select(builder.fcmp_ordered(comparison, value, accumulator),
+                                  value, accumulator)
+        return _LANES(accumulator, value), codegen
+    return intrinsic(select)
+
+
+#: max(accumulator, value) and min(accumulator, value), lane by lane
+_max = _select(">")
+_min = _select("<")
 
 
 @intrinsic
@@ -4771,16 +4798,16 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
     # running metrics, a row per case
-    peak = numpy.zeros((1, N_VEHICLE))
-    square = numpy.zeros((1, N_VEHICLE))
-    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros((1, n_weighted))
-    weighted_fourth = numpy.zeros((1, n_weighted))
-    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
+    peak = numpy.zeros((N_VEHICLE, 1))
+    square = numpy.zeros((N_VEHICLE, 1))
+    filter_state = numpy.zeros((2 * n_weighted * n_sections, 1))
+    weighted_square = numpy.zeros((n_weighted, 1))
+    weighted_fourth = numpy.zeros((n_weighted, 1))
+    lowest = numpy.full((N_CONTACTS, 1), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros((1, n_probes))
+    deflection_peak = numpy.zeros((n_probes, 1))
     static_peak = numpy.zeros((1, n_probes))
     for c in range(1):
         if not with_static:
@@ -4812,29 +4839,29 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for c in range(1):
-            for r in range(m + 1 if last else m):
-                for j in range(N_VEHICLE):
-                    a_j = accelerations[r, 1 * j + c]
-                    peak[c, j] = max(peak[c, j], abs(a_j))
-                    square[c, j] += a_j * a_j
-                for w in range(n_weighted):
-                    x_cur = accelerations[r, 1 * weighted[w] + c]
-                    for s in range(n_sections):
-                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
-                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                                    + filter_state[c, w, s, 1])
-                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                        x_cur = x_new
-                    weighted_square[c, w] += x_cur * x_cur
-                    weighted_fourth[c, w] += x_cur ** 4
-                for k in range(N_CONTACTS):
-                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
-                for o in range(n_probes):
-                    y = 0.0
-                    for j in range(n_modes):
-                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
-                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
+        for r in range(m + 1 if last else m):
+            for j in range(N_VEHICLE):
+                a_j = accelerations[r, j]
+                peak[j, 0] = max(peak[j, 0], abs(a_j))
+                square[j, 0] += a_j * a_j
+            for w in range(n_weighted):
+                x_cur = accelerations[r, weighted[w]]
+                for s in range(n_sections):
+                    row = 2 * (w * n_sections + s)
+                    x_new = sos[w, s, 0] * x_cur + filter_state[row, 0]
+                    filter_state[row, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                            + filter_state[row + 1, 0])
+                    filter_state[row + 1, 0] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                    x_cur = x_new
+                weighted_square[w, 0] += x_cur * x_cur
+                weighted_fourth[w, 0] += x_cur ** 4
+            for k in range(N_CONTACTS):
+                lowest[k, 0] = min(lowest[k, 0], forces[r, k])
+            for o in range(n_probes):
+                y = 0.0
+                for j in range(n_modes):
+                    y += probes[o, j] * states[r, N_VEHICLE + j]
+                deflection_peak[o, 0] = max(deflection_peak[o, 0], abs(y))
         if last:
             break
         for i in range(n):
@@ -4848,23 +4875,23 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
         out = metrics
         i = 0
         for j in range(N_VEHICLE):
-            out[i] = peak[c, j]
+            out[i] = peak[j, c]
             i += 1
         for j in range(N_VEHICLE):
-            out[i] = numpy.sqrt(square[c, j] / samples)
+            out[i] = numpy.sqrt(square[j, c] / samples)
             i += 1
         for w in range(n_weighted):
-            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
-            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            out[i] = numpy.sqrt(weighted_square[w, c] / samples)
+            out[i + 1] = (weighted_fourth[w, c] / fs_hz) ** 0.25
             i += 2
         for k in range(N_CONTACTS):
-            out[i] = lowest[c, k]
+            out[i] = lowest[k, c]
             out[i + N_CONTACTS] = lift_offs[k]
             out[i + 2 * N_CONTACTS] = airborne_time[k]
             i += 1
         i += 2 * N_CONTACTS
         for o in range(n_probes):
-            out[i] = deflection_peak[c, o]
+            out[i] = deflection_peak[o, c]
             if with_static:
                 out[i + 1] = static_peak[c, o]
             i += 2
@@ -4891,16 +4918,16 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
     # running metrics, a row per case
-    peak = numpy.zeros((1, N_VEHICLE))
-    square = numpy.zeros((1, N_VEHICLE))
-    filter_state = numpy.zeros((1, n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros((1, n_weighted))
-    weighted_fourth = numpy.zeros((1, n_weighted))
-    lowest = numpy.full((1, N_CONTACTS), numpy.inf)
+    peak = numpy.zeros((N_VEHICLE, 1))
+    square = numpy.zeros((N_VEHICLE, 1))
+    filter_state = numpy.zeros((2 * n_weighted * n_sections, 1))
+    weighted_square = numpy.zeros((n_weighted, 1))
+    weighted_fourth = numpy.zeros((n_weighted, 1))
+    lowest = numpy.full((N_CONTACTS, 1), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros((1, n_probes))
+    deflection_peak = numpy.zeros((n_probes, 1))
     static_peak = numpy.zeros((1, n_probes))
     for c in range(1):
         if not with_static:
@@ -4938,29 +4965,29 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for c in range(1):
-            for r in range(m + 1 if last else m):
-                for j in range(N_VEHICLE):
-                    a_j = accelerations[r, 1 * j + c]
-                    peak[c, j] = max(peak[c, j], abs(a_j))
-                    square[c, j] += a_j * a_j
-                for w in range(n_weighted):
-                    x_cur = accelerations[r, 1 * weighted[w] + c]
-                    for s in range(n_sections):
-                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
-                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                                    + filter_state[c, w, s, 1])
-                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                        x_cur = x_new
-                    weighted_square[c, w] += x_cur * x_cur
-                    weighted_fourth[c, w] += x_cur ** 4
-                for k in range(N_CONTACTS):
-                    lowest[c, k] = min(lowest[c, k], forces[r, 1 * k + c])
-                for o in range(n_probes):
-                    y = 0.0
-                    for j in range(n_modes):
-                        y += probes[o, j] * states[r, 1 * (N_VEHICLE + j) + c]
-                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
+        for r in range(m + 1 if last else m):
+            for j in range(N_VEHICLE):
+                a_j = accelerations[r, j]
+                peak[j, 0] = max(peak[j, 0], abs(a_j))
+                square[j, 0] += a_j * a_j
+            for w in range(n_weighted):
+                x_cur = accelerations[r, weighted[w]]
+                for s in range(n_sections):
+                    row = 2 * (w * n_sections + s)
+                    x_new = sos[w, s, 0] * x_cur + filter_state[row, 0]
+                    filter_state[row, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                                            + filter_state[row + 1, 0])
+                    filter_state[row + 1, 0] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
+                    x_cur = x_new
+                weighted_square[w, 0] += x_cur * x_cur
+                weighted_fourth[w, 0] += x_cur ** 4
+            for k in range(N_CONTACTS):
+                lowest[k, 0] = min(lowest[k, 0], forces[r, k])
+            for o in range(n_probes):
+                y = 0.0
+                for j in range(n_modes):
+                    y += probes[o, j] * states[r, N_VEHICLE + j]
+                deflection_peak[o, 0] = max(deflection_peak[o, 0], abs(y))
         if last:
             break
         for i in range(n):
@@ -4974,23 +5001,23 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
         out = metrics
         i = 0
         for j in range(N_VEHICLE):
-            out[i] = peak[c, j]
+            out[i] = peak[j, c]
             i += 1
         for j in range(N_VEHICLE):
-            out[i] = numpy.sqrt(square[c, j] / samples)
+            out[i] = numpy.sqrt(square[j, c] / samples)
             i += 1
         for w in range(n_weighted):
-            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
-            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            out[i] = numpy.sqrt(weighted_square[w, c] / samples)
+            out[i + 1] = (weighted_fourth[w, c] / fs_hz) ** 0.25
             i += 2
         for k in range(N_CONTACTS):
-            out[i] = lowest[c, k]
+            out[i] = lowest[k, c]
             out[i + N_CONTACTS] = lift_offs[k]
             out[i + 2 * N_CONTACTS] = airborne_time[k]
             i += 1
         i += 2 * N_CONTACTS
         for o in range(n_probes):
-            out[i] = deflection_peak[c, o]
+            out[i] = deflection_peak[o, c]
             if with_static:
                 out[i + 1] = static_peak[c, o]
             i += 2
@@ -5022,16 +5049,16 @@ def crossing_metrics_bonded_cases(time, state0, params, bridges, probes, road, l
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
     # running metrics, a row per case
-    peak = numpy.zeros((CASES, N_VEHICLE))
-    square = numpy.zeros((CASES, N_VEHICLE))
-    filter_state = numpy.zeros((CASES, n_weighted, n_sections, 2))
-    weighted_square = numpy.zeros((CASES, n_weighted))
-    weighted_fourth = numpy.zeros((CASES, n_weighted))
-    lowest = numpy.full((CASES, N_CONTACTS), numpy.inf)
+    peak = numpy.zeros((N_VEHICLE, CASES))
+    square = numpy.zeros((N_VEHICLE, CASES))
+    filter_state = numpy.zeros((2 * n_weighted * n_sections, CASES))
+    weighted_square = numpy.zeros((n_weighted, CASES))
+    weighted_fourth = numpy.zeros((n_weighted, CASES))
+    lowest = numpy.full((N_CONTACTS, CASES), numpy.inf)
     lift_offs = numpy.zeros(N_CONTACTS)
     airborne_time = numpy.zeros(N_CONTACTS)
     left_road = numpy.zeros(N_CONTACTS)
-    deflection_peak = numpy.zeros((CASES, n_probes))
+    deflection_peak = numpy.zeros((n_probes, CASES))
     static_peak = numpy.zeros((CASES, n_probes))
     for c in range(CASES):
         if not with_static[c]:
@@ -5069,29 +5096,32 @@ def crossing_metrics_bonded_cases(time, state0, params, bridges, probes, road, l
                 left_road[k] = events[e, 0]
             else:
                 airborne_time[k] += events[e, 0] - left_road[k]
-        for c in range(CASES):
-            for r in range(m + 1 if last else m):
-                for j in range(N_VEHICLE):
-                    a_j = accelerations[r, CASES * j + c]
-                    peak[c, j] = max(peak[c, j], abs(a_j))
-                    square[c, j] += a_j * a_j
-                for w in range(n_weighted):
-                    x_cur = accelerations[r, CASES * weighted[w] + c]
-                    for s in range(n_sections):
-                        x_new = sos[w, s, 0] * x_cur + filter_state[c, w, s, 0]
-                        filter_state[c, w, s, 0] = (sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
-                                                    + filter_state[c, w, s, 1])
-                        filter_state[c, w, s, 1] = sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new
-                        x_cur = x_new
-                    weighted_square[c, w] += x_cur * x_cur
-                    weighted_fourth[c, w] += x_cur ** 4
-                for k in range(N_CONTACTS):
-                    lowest[c, k] = min(lowest[c, k], forces[r, CASES * k + c])
-                for o in range(n_probes):
-                    y = 0.0
-                    for j in range(n_modes):
-                        y += probes[o, j] * states[r, CASES * (N_VEHICLE + j) + c]
-                    deflection_peak[c, o] = max(deflection_peak[c, o], abs(y))
+        # every case at once, a Lanes value of the CASES cases: the same operations
+        for r in range(m + 1 if last else m):
+            for j in range(N_VEHICLE):
+                a_j = _load2(accelerations, r, CASES * j)
+                _store2(peak, j, 0, _max(_load2(peak, j, 0), _abs(a_j)))
+                _store2(square, j, 0, _load2(square, j, 0) + a_j * a_j)
+            for w in range(n_weighted):
+                x_cur = _load2(accelerations, r, CASES * weighted[w])
+                for s in range(n_sections):
+                    row = 2 * (w * n_sections + s)
+                    x_new = sos[w, s, 0] * x_cur + _load2(filter_state, row, 0)
+                    _store2(filter_state, row, 0, sos[w, s, 1] * x_cur - sos[w, s, 4] * x_new
+                            + _load2(filter_state, row + 1, 0))
+                    _store2(filter_state, row + 1, 0, sos[w, s, 2] * x_cur - sos[w, s, 5] * x_new)
+                    x_cur = x_new
+                _store2(weighted_square, w, 0, _load2(weighted_square, w, 0) + x_cur * x_cur)
+                # x ** 4 as numba computes it: (x x)(x x)
+                _store2(weighted_fourth, w, 0, _load2(weighted_fourth, w, 0)
+                        + (x_cur * x_cur) * (x_cur * x_cur))
+            for k in range(N_CONTACTS):
+                _store2(lowest, k, 0, _min(_load2(lowest, k, 0), _load2(forces, r, CASES * k)))
+            for o in range(n_probes):
+                y = _splat(0.0)
+                for j in range(n_modes):
+                    y += probes[o, j] * _load2(states, r, CASES * (N_VEHICLE + j))
+                _store2(deflection_peak, o, 0, _max(_load2(deflection_peak, o, 0), _abs(y)))
         if last:
             break
         for c in range(CASES):
@@ -5106,23 +5136,23 @@ def crossing_metrics_bonded_cases(time, state0, params, bridges, probes, road, l
         out = metrics[c]
         i = 0
         for j in range(N_VEHICLE):
-            out[i] = peak[c, j]
+            out[i] = peak[j, c]
             i += 1
         for j in range(N_VEHICLE):
-            out[i] = numpy.sqrt(square[c, j] / samples)
+            out[i] = numpy.sqrt(square[j, c] / samples)
             i += 1
         for w in range(n_weighted):
-            out[i] = numpy.sqrt(weighted_square[c, w] / samples)
-            out[i + 1] = (weighted_fourth[c, w] / fs_hz) ** 0.25
+            out[i] = numpy.sqrt(weighted_square[w, c] / samples)
+            out[i + 1] = (weighted_fourth[w, c] / fs_hz) ** 0.25
             i += 2
         for k in range(N_CONTACTS):
-            out[i] = lowest[c, k]
+            out[i] = lowest[k, c]
             out[i + N_CONTACTS] = lift_offs[k]
             out[i + 2 * N_CONTACTS] = airborne_time[k]
             i += 1
         i += 2 * N_CONTACTS
         for o in range(n_probes):
-            out[i] = deflection_peak[c, o]
+            out[i] = deflection_peak[o, c]
             if with_static[c]:
                 out[i + 1] = static_peak[c, o]
             i += 2

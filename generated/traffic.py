@@ -1,4 +1,4 @@
-# vbi-generated: sha256=2dd195bcbaf0ed6f5790879f560c306ffc582aecb3fd12470d58223f1ff8b40b
+# vbi-generated: sha256=110c4cfe67c17e2f3eda7dd7654ede2c616754bd5c6c438a8773e41bcf2481f8
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with fastmath.py.j2, trig.py.j2, bridge_road.py.j2)
@@ -92,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "2dd195bcbaf0ed6f5790879f560c306ffc582aecb3fd12470d58223f1ff8b40b"
+INPUT_HASH = "110c4cfe67c17e2f3eda7dd7654ede2c616754bd5c6c438a8773e41bcf2481f8"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )
