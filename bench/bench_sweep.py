@@ -7,9 +7,10 @@ A report, not a test (exit 0 whatever the verdicts). The paper's scenario (half 
 one road realisation per case (seeds 1..N), all metrics of `vbi sweep` per case. Rates
 in crossings per second, best (and median) of interleaved repeats, all in this run:
 
-1. batched kernel: `vbi.batch.integrate` (each case's crossing_metrics, on threads) on
-   prepared, packed cases, with numba.set_num_threads(1) and (2); target: 2 threads / 1
-   thread >= 1.8.
+1. batched kernel: `vbi.batch.integrate` (crossing_metrics_bonded_cases, 4 cases per
+   call, on threads) on prepared, packed cases, with numba.set_num_threads(1) and (2);
+   target: 2 threads / 1 thread >= 1.8; and on 1 thread one case per call
+   (crossing_metrics_bonded, `together=False`), as information.
 2. the sweep's pipeline: `vbi.batch.prepare` (one Crossing per case: validation,
    step-size checks, road table, grid, on 2 threads) + `vbi.batch.run`.
 3. a Python loop over the single-case path, as a user writes it:
@@ -207,13 +208,14 @@ def main() -> int:
     kernel = crossings[0].kernel
     packed = batch.pack(crossings)
     batch.integrate(kernel, packed)  # load or compile the kernels
+    batch.integrate(kernel, packed, together=False)
     print(f"{crossings[0].time.size - 1} RK4 steps per crossing; {args.cases} cases per batch "
           "(threads of Python's ThreadPoolExecutor, the kernel without the GIL)")
 
-    def kernel_run(threads):
+    def kernel_run(threads, together=True):
         def call():  # integrate overwrites only the metrics and failures of `packed`
             numba.set_num_threads(threads)
-            batch.integrate(kernel, packed)
+            batch.integrate(kernel, packed, together)
         return call
 
     def packing():
@@ -227,12 +229,15 @@ def main() -> int:
     python_loop(loop_cases[:1])
     # interleaved round by round (bench/timing.py), wall time: the batched kernel runs on
     # several threads, and a rate is what a user waits for
-    paired = timing.paired({"pack": packing, "k1": kernel_run(1), "k2": kernel_run(min(2, cores)),
+    paired = timing.paired({"pack": packing, "k1": kernel_run(1), "k1_alone": kernel_run(1, False),
+                            "k2": kernel_run(min(2, cores)),
                             "pipeline": pipeline, "loop": lambda: python_loop(loop_cases)},
                            rounds=args.repeats, warmup=0)
-    timings = {k: paired.of(k, "wall") for k in ("pack", "k1", "k2", "pipeline", "loop")}
+    timings = {k: paired.of(k, "wall")
+               for k in ("pack", "k1", "k1_alone", "k2", "pipeline", "loop")}
     numba.set_num_threads(cores)
-    counts = dict(k1=args.cases, k2=args.cases, pipeline=args.cases, loop=args.loop_cases)
+    counts = dict(k1=args.cases, k1_alone=args.cases, k2=args.cases, pipeline=args.cases,
+                  loop=args.loop_cases)
     rate = {k: counts[k] / min(timings[k]) for k in counts}  # best of the repeats
     typical = {k: counts[k] / statistics.median(timings[k]) for k in counts}
     t = {"pack": statistics.median(timings["pack"])}
@@ -262,6 +267,10 @@ def main() -> int:
         return statistics.median(ratios), min(ratios)
 
     row("batched kernel, 1 thread [crossings/s]", both("k1"))
+    row("batched kernel, 1 thread, one case per call [crossings/s]", both("k1_alone"))
+    mid, low = speedup("k1", "k1_alone")
+    row("  CASES cases per call (rk4_bonded_cases) / one per call, 1 thread",
+        f"{mid:.2f} (min {low:.2f})")
     row("batched kernel, 2 threads [crossings/s]", both("k2"))
     mid, low = speedup("k2", "k1")
     row("  2 threads / 1 thread", f"{mid:.2f} (min {low:.2f})", ">= 1.8", mid >= 1.8)

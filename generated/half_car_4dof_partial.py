@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c2edc578a43e47d5b9c69541571c9220d858d5e21b489413f3cb039fb322c8f6
+# vbi-generated: sha256=91701ad45241dfe6437553c83366741b2f8dc97e69aade66c51fba90967b4c0b
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "c2edc578a43e47d5b9c69541571c9220d858d5e21b489413f3cb039fb322c8f6"
+INPUT_HASH = "91701ad45241dfe6437553c83366741b2f8dc97e69aade66c51fba90967b4c0b"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2
@@ -1969,55 +1969,24 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     xi = u + -b2
     Lambda_2 = 1.0 if 0.0 < xi < L else 0.0
     gamma_2 = 1.0
-    deflection_1_0 = _splat(0.0)
-    deflection_1_1 = _splat(0.0)
-    deflection_1_2 = _splat(0.0)
-    deflection_1_3 = _splat(0.0)
-    velocity_1_0 = _splat(0.0)
-    velocity_1_1 = _splat(0.0)
-    velocity_1_2 = _splat(0.0)
-    velocity_1_3 = _splat(0.0)
-    deflection_2_0 = _splat(0.0)
-    deflection_2_1 = _splat(0.0)
-    deflection_2_2 = _splat(0.0)
-    deflection_2_3 = _splat(0.0)
-    velocity_2_0 = _splat(0.0)
-    velocity_2_1 = _splat(0.0)
-    velocity_2_2 = _splat(0.0)
-    velocity_2_3 = _splat(0.0)
-    for block in range(0, npad, LANES):
-        j = block + 0
+    # the contact sums' LANES partial sums, a row each (LANES rows per sum)
+    partial = numpy.zeros((4 * LANES, CASES))
+    for j in range(npad):
         position = _load2(xq, j, 0)
         rate = _load2(xqd, j, 0)
-        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
-        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
-        deflection_2_0 = deflection_2_0 + shapes[first + 1, j] * position
-        velocity_2_0 = velocity_2_0 + shapes[first + 1, j] * rate
-        j = block + 1
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
-        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
-        deflection_2_1 = deflection_2_1 + shapes[first + 1, j] * position
-        velocity_2_1 = velocity_2_1 + shapes[first + 1, j] * rate
-        j = block + 2
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
-        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
-        deflection_2_2 = deflection_2_2 + shapes[first + 1, j] * position
-        velocity_2_2 = velocity_2_2 + shapes[first + 1, j] * rate
-        j = block + 3
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
-        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
-        deflection_2_3 = deflection_2_3 + shapes[first + 1, j] * position
-        velocity_2_3 = velocity_2_3 + shapes[first + 1, j] * rate
-    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-    deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-    velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+        lane = j % LANES
+        _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[first + 0, j] * position)
+        _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[first + 0, j] * rate)
+        _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[first + 1, j] * position)
+        _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[first + 1, j] * rate)
+    deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                      + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+    velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                      + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+    deflection_2 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                      + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+    velocity_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                      + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
     u_ddot = a
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
@@ -2126,24 +2095,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t2 = start_3 + half * y_t2_dot
         y_t2_dot = start_rate_3 + half * vehicle_acceleration_3
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(xq, j, 0)
             q_i_dot = _load2(xqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -2160,77 +2113,19 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
-            j = block + 1
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 2, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
-            j = block + 2
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 2, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
-            j = block + 3
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 2, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[middle + 1, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[middle + 1, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        deflection_2 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        velocity_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
 
         for j in range(n_modes):
             _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
@@ -2271,24 +2166,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t2 = start_3 + half * y_t2_dot
         y_t2_dot = start_rate_3 + half * vehicle_acceleration_3
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -2304,74 +2183,19 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 2, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 2, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 2, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[middle + 1, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[middle + 1, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        deflection_2 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        velocity_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
 
         u_dot = u_dot_mid
         r_1 = road_mid_1
@@ -2410,24 +2234,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t2 = start_3 + dt * y_t2_dot
         y_t2_dot = start_rate_3 + dt * vehicle_acceleration_3
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -2443,74 +2251,19 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + dt * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 2, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 2, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 2, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[final + 1, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[final + 1, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        deflection_2 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        velocity_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
 
         u_dot = u_dot_end
         r_1 = road_end_1
@@ -2549,24 +2302,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t2 = start_3
         y_t2_dot = start_rate_3
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -2580,68 +2317,19 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
             _store2(xq, j, 0, position)
             _store2(xqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 2, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 2, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 2, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 3, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[final + 1, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[final + 1, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        deflection_2 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        velocity_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
 
         bad = False
         for c in range(CASES):

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e8ccf3bdbe4d380da7171b7c924439df611d26ac9de0092e85af8f409b48ca75
+# vbi-generated: sha256=c106cb1f1c0fd387ef3e6909751f40382b8b7f94d4eeb5b52f2479c081b65983
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "e8ccf3bdbe4d380da7171b7c924439df611d26ac9de0092e85af8f409b48ca75"
+INPUT_HASH = "c106cb1f1c0fd387ef3e6909751f40382b8b7f94d4eeb5b52f2479c081b65983"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -1389,19 +1389,12 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     xi = u + 0
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
     gamma_1 = 1.0
-    for block in range(0, npad, LANES):
-        j = block + 0
+    # the contact sums' LANES partial sums, a row each (LANES rows per sum)
+    partial = numpy.zeros((0 * LANES, CASES))
+    for j in range(npad):
         position = _load2(xq, j, 0)
         rate = _load2(xqd, j, 0)
-        j = block + 1
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        j = block + 2
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        j = block + 3
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
+        lane = j % LANES
     u_ddot = a
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
@@ -1454,8 +1447,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
                 _store2(accelerations, s, CASES * (N_VEHICLE + j), contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i)
             break
 
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(xq, j, 0)
             q_i_dot = _load2(xqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1470,51 +1463,7 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            j = block + 1
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            j = block + 2
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            j = block + 3
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
+            lane = j % LANES
 
         for j in range(n_modes):
             _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
@@ -1524,8 +1473,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         contact_load_1 = Lambda_1*term_const_0
 
 
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1539,48 +1488,7 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
+            lane = j % LANES
 
         u_dot = u_dot_mid
         r_1 = road_mid_1
@@ -1588,8 +1496,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         contact_load_1 = Lambda_1*term_const_0
 
 
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1603,48 +1511,7 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + dt * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
+            lane = j % LANES
 
         u_dot = u_dot_end
         r_1 = road_end_1
@@ -1652,8 +1519,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         contact_load_1 = Lambda_1*term_const_0
 
 
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1665,42 +1532,7 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
             _store2(xq, j, 0, position)
             _store2(xqd, j, 0, rate)
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
+            lane = j % LANES
 
         bad = False
         for c in range(CASES):

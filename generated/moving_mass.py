@@ -1,4 +1,4 @@
-# vbi-generated: sha256=dd3a9b8034066232d36b492c64849cecfbe769875e41d86fa3f321d5bbcc2922
+# vbi-generated: sha256=eaa45eeaa0bb7eda69a292538c805cf7c49b090824d89becd5bb71fa1d379593
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "dd3a9b8034066232d36b492c64849cecfbe769875e41d86fa3f321d5bbcc2922"
+INPUT_HASH = "eaa45eeaa0bb7eda69a292538c805cf7c49b090824d89becd5bb71fa1d379593"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f1d38069b02eff202dc6ebd85e19b1521768017d264ecc58b25e53ac04386b70
+# vbi-generated: sha256=f6abd8ad3e259441be3f2143efbd8bd70eaf588bc02560956fdac67604ae837d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "f1d38069b02eff202dc6ebd85e19b1521768017d264ecc58b25e53ac04386b70"
+INPUT_HASH = "f6abd8ad3e259441be3f2143efbd8bd70eaf588bc02560956fdac67604ae837d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

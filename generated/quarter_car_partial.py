@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c67effe5000df9114cd23ba603c92bb15a181f25ca8177468a352d32003fcf9c
+# vbi-generated: sha256=2a441e6cf74b0d67d5bb3696462779f8c11145c077e148a7bd931dc8eaf3671d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "c67effe5000df9114cd23ba603c92bb15a181f25ca8177468a352d32003fcf9c"
+INPUT_HASH = "2a441e6cf74b0d67d5bb3696462779f8c11145c077e148a7bd931dc8eaf3671d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -1609,37 +1609,18 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     xi = u + 0
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
     gamma_1 = 1.0
-    deflection_1_0 = _splat(0.0)
-    deflection_1_1 = _splat(0.0)
-    deflection_1_2 = _splat(0.0)
-    deflection_1_3 = _splat(0.0)
-    velocity_1_0 = _splat(0.0)
-    velocity_1_1 = _splat(0.0)
-    velocity_1_2 = _splat(0.0)
-    velocity_1_3 = _splat(0.0)
-    for block in range(0, npad, LANES):
-        j = block + 0
+    # the contact sums' LANES partial sums, a row each (LANES rows per sum)
+    partial = numpy.zeros((2 * LANES, CASES))
+    for j in range(npad):
         position = _load2(xq, j, 0)
         rate = _load2(xqd, j, 0)
-        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
-        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
-        j = block + 1
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
-        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
-        j = block + 2
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
-        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
-        j = block + 3
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
-        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
-    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        lane = j % LANES
+        _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[first + 0, j] * position)
+        _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[first + 0, j] * rate)
+    deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                      + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+    velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                      + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
     u_ddot = a
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
@@ -1712,16 +1693,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t = start_1 + half * y_t_dot
         y_t_dot = start_rate_1 + half * vehicle_acceleration_1
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(xq, j, 0)
             q_i_dot = _load2(xqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1736,61 +1709,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            j = block + 1
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            j = block + 2
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            j = block + 3
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         for j in range(n_modes):
             _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
@@ -1814,16 +1739,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t = start_1 + half * y_t_dot
         y_t_dot = start_rate_1 + half * vehicle_acceleration_1
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1837,58 +1754,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         u_dot = u_dot_mid
         r_1 = road_mid_1
@@ -1910,16 +1782,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t = start_1 + dt * y_t_dot
         y_t_dot = start_rate_1 + dt * vehicle_acceleration_1
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1933,58 +1797,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + dt * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         u_dot = u_dot_end
         r_1 = road_end_1
@@ -2006,16 +1825,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_t = start_1
         y_t_dot = start_rate_1
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -2027,52 +1838,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
             _store2(xq, j, 0, position)
             _store2(xqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         bad = False
         for c in range(CASES):

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ed5388a5190a3c838504182d76e90af3d49407f5e19ff64d159d8422ca803bb2
+# vbi-generated: sha256=e74450edfed40e8ee730675666135af2958658735a4bc1f00428341fa6299428
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "ed5388a5190a3c838504182d76e90af3d49407f5e19ff64d159d8422ca803bb2"
+INPUT_HASH = "e74450edfed40e8ee730675666135af2958658735a4bc1f00428341fa6299428"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -1534,37 +1534,18 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     xi = u + 0
     Lambda_1 = 1.0 if 0.0 < xi < L else 0.0
     gamma_1 = 1.0
-    deflection_1_0 = _splat(0.0)
-    deflection_1_1 = _splat(0.0)
-    deflection_1_2 = _splat(0.0)
-    deflection_1_3 = _splat(0.0)
-    velocity_1_0 = _splat(0.0)
-    velocity_1_1 = _splat(0.0)
-    velocity_1_2 = _splat(0.0)
-    velocity_1_3 = _splat(0.0)
-    for block in range(0, npad, LANES):
-        j = block + 0
+    # the contact sums' LANES partial sums, a row each (LANES rows per sum)
+    partial = numpy.zeros((2 * LANES, CASES))
+    for j in range(npad):
         position = _load2(xq, j, 0)
         rate = _load2(xqd, j, 0)
-        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
-        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
-        j = block + 1
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
-        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
-        j = block + 2
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
-        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
-        j = block + 3
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
-        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
-    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+        lane = j % LANES
+        _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[first + 0, j] * position)
+        _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[first + 0, j] * rate)
+    deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                      + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+    velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                      + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
     u_ddot = a
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
@@ -1629,16 +1610,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_v = start_0 + half * y_v_dot
         y_v_dot = start_rate_0 + half * vehicle_acceleration_0
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(xq, j, 0)
             q_i_dot = _load2(xqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1653,61 +1626,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            j = block + 1
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            j = block + 2
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            j = block + 3
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         for j in range(n_modes):
             _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
@@ -1726,16 +1651,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_v = start_0 + half * y_v_dot
         y_v_dot = start_rate_0 + half * vehicle_acceleration_0
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1749,58 +1666,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         u_dot = u_dot_mid
         r_1 = road_mid_1
@@ -1817,16 +1689,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_v = start_0 + dt * y_v_dot
         y_v_dot = start_rate_0 + dt * vehicle_acceleration_0
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1840,58 +1704,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + dt * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         u_dot = u_dot_end
         r_1 = road_end_1
@@ -1908,16 +1727,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         y_v = start_0
         y_v_dot = start_rate_0
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -1929,52 +1740,13 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
             _store2(xq, j, 0, position)
             _store2(xqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 1, j]
-            mode_acceleration = contact_load_1*phi_1 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
 
         bad = False
         for c in range(CASES):

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=35fd60fcc0570116aabdac2bd73e9318b37f495c188d31a75a8d73039b3517ec
+# vbi-generated: sha256=daa89cdc46d7d6acab90b8bdd1d952a5a0e443922c4c1ba58e0f4adb2337a20b
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "35fd60fcc0570116aabdac2bd73e9318b37f495c188d31a75a8d73039b3517ec"
+INPUT_HASH = "daa89cdc46d7d6acab90b8bdd1d952a5a0e443922c4c1ba58e0f4adb2337a20b"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -3591,154 +3591,57 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     xi = u + -f1 - s3 - w2
     Lambda_5 = 1.0 if 0.0 < xi < L else 0.0
     gamma_5 = 1.0
-    deflection_1_0 = _splat(0.0)
-    deflection_1_1 = _splat(0.0)
-    deflection_1_2 = _splat(0.0)
-    deflection_1_3 = _splat(0.0)
-    velocity_1_0 = _splat(0.0)
-    velocity_1_1 = _splat(0.0)
-    velocity_1_2 = _splat(0.0)
-    velocity_1_3 = _splat(0.0)
-    slope_1_0 = _splat(0.0)
-    slope_1_1 = _splat(0.0)
-    slope_1_2 = _splat(0.0)
-    slope_1_3 = _splat(0.0)
-    deflection_2_0 = _splat(0.0)
-    deflection_2_1 = _splat(0.0)
-    deflection_2_2 = _splat(0.0)
-    deflection_2_3 = _splat(0.0)
-    velocity_2_0 = _splat(0.0)
-    velocity_2_1 = _splat(0.0)
-    velocity_2_2 = _splat(0.0)
-    velocity_2_3 = _splat(0.0)
-    slope_2_0 = _splat(0.0)
-    slope_2_1 = _splat(0.0)
-    slope_2_2 = _splat(0.0)
-    slope_2_3 = _splat(0.0)
-    deflection_3_0 = _splat(0.0)
-    deflection_3_1 = _splat(0.0)
-    deflection_3_2 = _splat(0.0)
-    deflection_3_3 = _splat(0.0)
-    velocity_3_0 = _splat(0.0)
-    velocity_3_1 = _splat(0.0)
-    velocity_3_2 = _splat(0.0)
-    velocity_3_3 = _splat(0.0)
-    slope_3_0 = _splat(0.0)
-    slope_3_1 = _splat(0.0)
-    slope_3_2 = _splat(0.0)
-    slope_3_3 = _splat(0.0)
-    deflection_4_0 = _splat(0.0)
-    deflection_4_1 = _splat(0.0)
-    deflection_4_2 = _splat(0.0)
-    deflection_4_3 = _splat(0.0)
-    velocity_4_0 = _splat(0.0)
-    velocity_4_1 = _splat(0.0)
-    velocity_4_2 = _splat(0.0)
-    velocity_4_3 = _splat(0.0)
-    slope_4_0 = _splat(0.0)
-    slope_4_1 = _splat(0.0)
-    slope_4_2 = _splat(0.0)
-    slope_4_3 = _splat(0.0)
-    deflection_5_0 = _splat(0.0)
-    deflection_5_1 = _splat(0.0)
-    deflection_5_2 = _splat(0.0)
-    deflection_5_3 = _splat(0.0)
-    velocity_5_0 = _splat(0.0)
-    velocity_5_1 = _splat(0.0)
-    velocity_5_2 = _splat(0.0)
-    velocity_5_3 = _splat(0.0)
-    slope_5_0 = _splat(0.0)
-    slope_5_1 = _splat(0.0)
-    slope_5_2 = _splat(0.0)
-    slope_5_3 = _splat(0.0)
-    for block in range(0, npad, LANES):
-        j = block + 0
+    # the contact sums' LANES partial sums, a row each (LANES rows per sum)
+    partial = numpy.zeros((15 * LANES, CASES))
+    for j in range(npad):
         position = _load2(xq, j, 0)
         rate = _load2(xqd, j, 0)
-        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
-        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
-        slope_1_0 = slope_1_0 + shapes[first + 5, j] * position
-        deflection_2_0 = deflection_2_0 + shapes[first + 1, j] * position
-        velocity_2_0 = velocity_2_0 + shapes[first + 1, j] * rate
-        slope_2_0 = slope_2_0 + shapes[first + 6, j] * position
-        deflection_3_0 = deflection_3_0 + shapes[first + 2, j] * position
-        velocity_3_0 = velocity_3_0 + shapes[first + 2, j] * rate
-        slope_3_0 = slope_3_0 + shapes[first + 7, j] * position
-        deflection_4_0 = deflection_4_0 + shapes[first + 3, j] * position
-        velocity_4_0 = velocity_4_0 + shapes[first + 3, j] * rate
-        slope_4_0 = slope_4_0 + shapes[first + 8, j] * position
-        deflection_5_0 = deflection_5_0 + shapes[first + 4, j] * position
-        velocity_5_0 = velocity_5_0 + shapes[first + 4, j] * rate
-        slope_5_0 = slope_5_0 + shapes[first + 9, j] * position
-        j = block + 1
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
-        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
-        slope_1_1 = slope_1_1 + shapes[first + 5, j] * position
-        deflection_2_1 = deflection_2_1 + shapes[first + 1, j] * position
-        velocity_2_1 = velocity_2_1 + shapes[first + 1, j] * rate
-        slope_2_1 = slope_2_1 + shapes[first + 6, j] * position
-        deflection_3_1 = deflection_3_1 + shapes[first + 2, j] * position
-        velocity_3_1 = velocity_3_1 + shapes[first + 2, j] * rate
-        slope_3_1 = slope_3_1 + shapes[first + 7, j] * position
-        deflection_4_1 = deflection_4_1 + shapes[first + 3, j] * position
-        velocity_4_1 = velocity_4_1 + shapes[first + 3, j] * rate
-        slope_4_1 = slope_4_1 + shapes[first + 8, j] * position
-        deflection_5_1 = deflection_5_1 + shapes[first + 4, j] * position
-        velocity_5_1 = velocity_5_1 + shapes[first + 4, j] * rate
-        slope_5_1 = slope_5_1 + shapes[first + 9, j] * position
-        j = block + 2
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
-        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
-        slope_1_2 = slope_1_2 + shapes[first + 5, j] * position
-        deflection_2_2 = deflection_2_2 + shapes[first + 1, j] * position
-        velocity_2_2 = velocity_2_2 + shapes[first + 1, j] * rate
-        slope_2_2 = slope_2_2 + shapes[first + 6, j] * position
-        deflection_3_2 = deflection_3_2 + shapes[first + 2, j] * position
-        velocity_3_2 = velocity_3_2 + shapes[first + 2, j] * rate
-        slope_3_2 = slope_3_2 + shapes[first + 7, j] * position
-        deflection_4_2 = deflection_4_2 + shapes[first + 3, j] * position
-        velocity_4_2 = velocity_4_2 + shapes[first + 3, j] * rate
-        slope_4_2 = slope_4_2 + shapes[first + 8, j] * position
-        deflection_5_2 = deflection_5_2 + shapes[first + 4, j] * position
-        velocity_5_2 = velocity_5_2 + shapes[first + 4, j] * rate
-        slope_5_2 = slope_5_2 + shapes[first + 9, j] * position
-        j = block + 3
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
-        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
-        slope_1_3 = slope_1_3 + shapes[first + 5, j] * position
-        deflection_2_3 = deflection_2_3 + shapes[first + 1, j] * position
-        velocity_2_3 = velocity_2_3 + shapes[first + 1, j] * rate
-        slope_2_3 = slope_2_3 + shapes[first + 6, j] * position
-        deflection_3_3 = deflection_3_3 + shapes[first + 2, j] * position
-        velocity_3_3 = velocity_3_3 + shapes[first + 2, j] * rate
-        slope_3_3 = slope_3_3 + shapes[first + 7, j] * position
-        deflection_4_3 = deflection_4_3 + shapes[first + 3, j] * position
-        velocity_4_3 = velocity_4_3 + shapes[first + 3, j] * rate
-        slope_4_3 = slope_4_3 + shapes[first + 8, j] * position
-        deflection_5_3 = deflection_5_3 + shapes[first + 4, j] * position
-        velocity_5_3 = velocity_5_3 + shapes[first + 4, j] * rate
-        slope_5_3 = slope_5_3 + shapes[first + 9, j] * position
-    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-    slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-    deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-    velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-    slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-    deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-    velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-    slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
-    deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
-    velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
-    slope_4 = (slope_4_0 + slope_4_1) + (slope_4_2 + slope_4_3)
-    deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
-    velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
-    slope_5 = (slope_5_0 + slope_5_1) + (slope_5_2 + slope_5_3)
+        lane = j % LANES
+        _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[first + 0, j] * position)
+        _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[first + 0, j] * rate)
+        _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[first + 5, j] * position)
+        _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[first + 1, j] * position)
+        _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[first + 1, j] * rate)
+        _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[first + 6, j] * position)
+        _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[first + 2, j] * position)
+        _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[first + 2, j] * rate)
+        _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[first + 7, j] * position)
+        _store2(partial, 36 + lane, 0, _load2(partial, 36 + lane, 0) + shapes[first + 3, j] * position)
+        _store2(partial, 40 + lane, 0, _load2(partial, 40 + lane, 0) + shapes[first + 3, j] * rate)
+        _store2(partial, 44 + lane, 0, _load2(partial, 44 + lane, 0) + shapes[first + 8, j] * position)
+        _store2(partial, 48 + lane, 0, _load2(partial, 48 + lane, 0) + shapes[first + 4, j] * position)
+        _store2(partial, 52 + lane, 0, _load2(partial, 52 + lane, 0) + shapes[first + 4, j] * rate)
+        _store2(partial, 56 + lane, 0, _load2(partial, 56 + lane, 0) + shapes[first + 9, j] * position)
+    deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                      + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+    velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                      + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+    slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                      + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+    deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                      + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+    velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                      + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+    slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                      + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+    deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                      + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+    velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                      + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+    slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                      + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
+    deflection_4 = ((_load2(partial, 36, 0) + _load2(partial, 37, 0))
+                      + (_load2(partial, 38, 0) + _load2(partial, 39, 0)))
+    velocity_4 = ((_load2(partial, 40, 0) + _load2(partial, 41, 0))
+                      + (_load2(partial, 42, 0) + _load2(partial, 43, 0)))
+    slope_4 = ((_load2(partial, 44, 0) + _load2(partial, 45, 0))
+                      + (_load2(partial, 46, 0) + _load2(partial, 47, 0)))
+    deflection_5 = ((_load2(partial, 48, 0) + _load2(partial, 49, 0))
+                      + (_load2(partial, 50, 0) + _load2(partial, 51, 0)))
+    velocity_5 = ((_load2(partial, 52, 0) + _load2(partial, 53, 0))
+                      + (_load2(partial, 54, 0) + _load2(partial, 55, 0)))
+    slope_5 = ((_load2(partial, 56, 0) + _load2(partial, 57, 0))
+                      + (_load2(partial, 58, 0) + _load2(partial, 59, 0)))
     u_ddot = a
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
@@ -3944,68 +3847,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta2 = start_7 + half * theta2_dot
         theta2_dot = start_rate_7 + half * vehicle_acceleration_7
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        deflection_4_0 = _splat(0.0)
-        deflection_4_1 = _splat(0.0)
-        deflection_4_2 = _splat(0.0)
-        deflection_4_3 = _splat(0.0)
-        velocity_4_0 = _splat(0.0)
-        velocity_4_1 = _splat(0.0)
-        velocity_4_2 = _splat(0.0)
-        velocity_4_3 = _splat(0.0)
-        slope_4_0 = _splat(0.0)
-        slope_4_1 = _splat(0.0)
-        slope_4_2 = _splat(0.0)
-        slope_4_3 = _splat(0.0)
-        deflection_5_0 = _splat(0.0)
-        deflection_5_1 = _splat(0.0)
-        deflection_5_2 = _splat(0.0)
-        deflection_5_3 = _splat(0.0)
-        velocity_5_0 = _splat(0.0)
-        velocity_5_1 = _splat(0.0)
-        velocity_5_2 = _splat(0.0)
-        velocity_5_3 = _splat(0.0)
-        slope_5_0 = _splat(0.0)
-        slope_5_1 = _splat(0.0)
-        slope_5_2 = _splat(0.0)
-        slope_5_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(xq, j, 0)
             q_i_dot = _load2(xqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -4028,150 +3871,52 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[middle + 5, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[middle + 6, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[middle + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[middle + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[middle + 7, j] * position
-            deflection_4_0 = deflection_4_0 + shapes[middle + 3, j] * position
-            velocity_4_0 = velocity_4_0 + shapes[middle + 3, j] * rate
-            slope_4_0 = slope_4_0 + shapes[middle + 8, j] * position
-            deflection_5_0 = deflection_5_0 + shapes[middle + 4, j] * position
-            velocity_5_0 = velocity_5_0 + shapes[middle + 4, j] * rate
-            slope_5_0 = slope_5_0 + shapes[middle + 9, j] * position
-            j = block + 1
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 5, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 6, j]
-            phi_3 = shapes[first + 2, j]
-            dphi_3 = shapes[first + 7, j]
-            phi_4 = shapes[first + 3, j]
-            dphi_4 = shapes[first + 8, j]
-            phi_5 = shapes[first + 4, j]
-            dphi_5 = shapes[first + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[middle + 5, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[middle + 6, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[middle + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[middle + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[middle + 7, j] * position
-            deflection_4_1 = deflection_4_1 + shapes[middle + 3, j] * position
-            velocity_4_1 = velocity_4_1 + shapes[middle + 3, j] * rate
-            slope_4_1 = slope_4_1 + shapes[middle + 8, j] * position
-            deflection_5_1 = deflection_5_1 + shapes[middle + 4, j] * position
-            velocity_5_1 = velocity_5_1 + shapes[middle + 4, j] * rate
-            slope_5_1 = slope_5_1 + shapes[middle + 9, j] * position
-            j = block + 2
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 5, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 6, j]
-            phi_3 = shapes[first + 2, j]
-            dphi_3 = shapes[first + 7, j]
-            phi_4 = shapes[first + 3, j]
-            dphi_4 = shapes[first + 8, j]
-            phi_5 = shapes[first + 4, j]
-            dphi_5 = shapes[first + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[middle + 5, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[middle + 6, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[middle + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[middle + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[middle + 7, j] * position
-            deflection_4_2 = deflection_4_2 + shapes[middle + 3, j] * position
-            velocity_4_2 = velocity_4_2 + shapes[middle + 3, j] * rate
-            slope_4_2 = slope_4_2 + shapes[middle + 8, j] * position
-            deflection_5_2 = deflection_5_2 + shapes[middle + 4, j] * position
-            velocity_5_2 = velocity_5_2 + shapes[middle + 4, j] * rate
-            slope_5_2 = slope_5_2 + shapes[middle + 9, j] * position
-            j = block + 3
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 5, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 6, j]
-            phi_3 = shapes[first + 2, j]
-            dphi_3 = shapes[first + 7, j]
-            phi_4 = shapes[first + 3, j]
-            dphi_4 = shapes[first + 8, j]
-            phi_5 = shapes[first + 4, j]
-            dphi_5 = shapes[first + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[middle + 5, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[middle + 6, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[middle + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[middle + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[middle + 7, j] * position
-            deflection_4_3 = deflection_4_3 + shapes[middle + 3, j] * position
-            velocity_4_3 = velocity_4_3 + shapes[middle + 3, j] * rate
-            slope_4_3 = slope_4_3 + shapes[middle + 8, j] * position
-            deflection_5_3 = deflection_5_3 + shapes[middle + 4, j] * position
-            velocity_5_3 = velocity_5_3 + shapes[middle + 4, j] * rate
-            slope_5_3 = slope_5_3 + shapes[middle + 9, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
-        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
-        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
-        slope_4 = (slope_4_0 + slope_4_1) + (slope_4_2 + slope_4_3)
-        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
-        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
-        slope_5 = (slope_5_0 + slope_5_1) + (slope_5_2 + slope_5_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[middle + 5, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[middle + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[middle + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[middle + 6, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[middle + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[middle + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[middle + 7, j] * position)
+            _store2(partial, 36 + lane, 0, _load2(partial, 36 + lane, 0) + shapes[middle + 3, j] * position)
+            _store2(partial, 40 + lane, 0, _load2(partial, 40 + lane, 0) + shapes[middle + 3, j] * rate)
+            _store2(partial, 44 + lane, 0, _load2(partial, 44 + lane, 0) + shapes[middle + 8, j] * position)
+            _store2(partial, 48 + lane, 0, _load2(partial, 48 + lane, 0) + shapes[middle + 4, j] * position)
+            _store2(partial, 52 + lane, 0, _load2(partial, 52 + lane, 0) + shapes[middle + 4, j] * rate)
+            _store2(partial, 56 + lane, 0, _load2(partial, 56 + lane, 0) + shapes[middle + 9, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
+        deflection_4 = ((_load2(partial, 36, 0) + _load2(partial, 37, 0))
+                          + (_load2(partial, 38, 0) + _load2(partial, 39, 0)))
+        velocity_4 = ((_load2(partial, 40, 0) + _load2(partial, 41, 0))
+                          + (_load2(partial, 42, 0) + _load2(partial, 43, 0)))
+        slope_4 = ((_load2(partial, 44, 0) + _load2(partial, 45, 0))
+                          + (_load2(partial, 46, 0) + _load2(partial, 47, 0)))
+        deflection_5 = ((_load2(partial, 48, 0) + _load2(partial, 49, 0))
+                          + (_load2(partial, 50, 0) + _load2(partial, 51, 0)))
+        velocity_5 = ((_load2(partial, 52, 0) + _load2(partial, 53, 0))
+                          + (_load2(partial, 54, 0) + _load2(partial, 55, 0)))
+        slope_5 = ((_load2(partial, 56, 0) + _load2(partial, 57, 0))
+                          + (_load2(partial, 58, 0) + _load2(partial, 59, 0)))
 
         for j in range(n_modes):
             _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
@@ -4254,68 +3999,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta2 = start_7 + half * theta2_dot
         theta2_dot = start_rate_7 + half * vehicle_acceleration_7
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        deflection_4_0 = _splat(0.0)
-        deflection_4_1 = _splat(0.0)
-        deflection_4_2 = _splat(0.0)
-        deflection_4_3 = _splat(0.0)
-        velocity_4_0 = _splat(0.0)
-        velocity_4_1 = _splat(0.0)
-        velocity_4_2 = _splat(0.0)
-        velocity_4_3 = _splat(0.0)
-        slope_4_0 = _splat(0.0)
-        slope_4_1 = _splat(0.0)
-        slope_4_2 = _splat(0.0)
-        slope_4_3 = _splat(0.0)
-        deflection_5_0 = _splat(0.0)
-        deflection_5_1 = _splat(0.0)
-        deflection_5_2 = _splat(0.0)
-        deflection_5_3 = _splat(0.0)
-        velocity_5_0 = _splat(0.0)
-        velocity_5_1 = _splat(0.0)
-        velocity_5_2 = _splat(0.0)
-        velocity_5_3 = _splat(0.0)
-        slope_5_0 = _splat(0.0)
-        slope_5_1 = _splat(0.0)
-        slope_5_2 = _splat(0.0)
-        slope_5_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -4337,147 +4022,52 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[middle + 5, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[middle + 6, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[middle + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[middle + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[middle + 7, j] * position
-            deflection_4_0 = deflection_4_0 + shapes[middle + 3, j] * position
-            velocity_4_0 = velocity_4_0 + shapes[middle + 3, j] * rate
-            slope_4_0 = slope_4_0 + shapes[middle + 8, j] * position
-            deflection_5_0 = deflection_5_0 + shapes[middle + 4, j] * position
-            velocity_5_0 = velocity_5_0 + shapes[middle + 4, j] * rate
-            slope_5_0 = slope_5_0 + shapes[middle + 9, j] * position
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 5, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 6, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 7, j]
-            phi_4 = shapes[middle + 3, j]
-            dphi_4 = shapes[middle + 8, j]
-            phi_5 = shapes[middle + 4, j]
-            dphi_5 = shapes[middle + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[middle + 5, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[middle + 6, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[middle + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[middle + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[middle + 7, j] * position
-            deflection_4_1 = deflection_4_1 + shapes[middle + 3, j] * position
-            velocity_4_1 = velocity_4_1 + shapes[middle + 3, j] * rate
-            slope_4_1 = slope_4_1 + shapes[middle + 8, j] * position
-            deflection_5_1 = deflection_5_1 + shapes[middle + 4, j] * position
-            velocity_5_1 = velocity_5_1 + shapes[middle + 4, j] * rate
-            slope_5_1 = slope_5_1 + shapes[middle + 9, j] * position
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 5, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 6, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 7, j]
-            phi_4 = shapes[middle + 3, j]
-            dphi_4 = shapes[middle + 8, j]
-            phi_5 = shapes[middle + 4, j]
-            dphi_5 = shapes[middle + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[middle + 5, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[middle + 6, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[middle + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[middle + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[middle + 7, j] * position
-            deflection_4_2 = deflection_4_2 + shapes[middle + 3, j] * position
-            velocity_4_2 = velocity_4_2 + shapes[middle + 3, j] * rate
-            slope_4_2 = slope_4_2 + shapes[middle + 8, j] * position
-            deflection_5_2 = deflection_5_2 + shapes[middle + 4, j] * position
-            velocity_5_2 = velocity_5_2 + shapes[middle + 4, j] * rate
-            slope_5_2 = slope_5_2 + shapes[middle + 9, j] * position
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 5, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 6, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 7, j]
-            phi_4 = shapes[middle + 3, j]
-            dphi_4 = shapes[middle + 8, j]
-            phi_5 = shapes[middle + 4, j]
-            dphi_5 = shapes[middle + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[middle + 5, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[middle + 6, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[middle + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[middle + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[middle + 7, j] * position
-            deflection_4_3 = deflection_4_3 + shapes[middle + 3, j] * position
-            velocity_4_3 = velocity_4_3 + shapes[middle + 3, j] * rate
-            slope_4_3 = slope_4_3 + shapes[middle + 8, j] * position
-            deflection_5_3 = deflection_5_3 + shapes[middle + 4, j] * position
-            velocity_5_3 = velocity_5_3 + shapes[middle + 4, j] * rate
-            slope_5_3 = slope_5_3 + shapes[middle + 9, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
-        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
-        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
-        slope_4 = (slope_4_0 + slope_4_1) + (slope_4_2 + slope_4_3)
-        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
-        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
-        slope_5 = (slope_5_0 + slope_5_1) + (slope_5_2 + slope_5_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[middle + 5, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[middle + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[middle + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[middle + 6, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[middle + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[middle + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[middle + 7, j] * position)
+            _store2(partial, 36 + lane, 0, _load2(partial, 36 + lane, 0) + shapes[middle + 3, j] * position)
+            _store2(partial, 40 + lane, 0, _load2(partial, 40 + lane, 0) + shapes[middle + 3, j] * rate)
+            _store2(partial, 44 + lane, 0, _load2(partial, 44 + lane, 0) + shapes[middle + 8, j] * position)
+            _store2(partial, 48 + lane, 0, _load2(partial, 48 + lane, 0) + shapes[middle + 4, j] * position)
+            _store2(partial, 52 + lane, 0, _load2(partial, 52 + lane, 0) + shapes[middle + 4, j] * rate)
+            _store2(partial, 56 + lane, 0, _load2(partial, 56 + lane, 0) + shapes[middle + 9, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
+        deflection_4 = ((_load2(partial, 36, 0) + _load2(partial, 37, 0))
+                          + (_load2(partial, 38, 0) + _load2(partial, 39, 0)))
+        velocity_4 = ((_load2(partial, 40, 0) + _load2(partial, 41, 0))
+                          + (_load2(partial, 42, 0) + _load2(partial, 43, 0)))
+        slope_4 = ((_load2(partial, 44, 0) + _load2(partial, 45, 0))
+                          + (_load2(partial, 46, 0) + _load2(partial, 47, 0)))
+        deflection_5 = ((_load2(partial, 48, 0) + _load2(partial, 49, 0))
+                          + (_load2(partial, 50, 0) + _load2(partial, 51, 0)))
+        velocity_5 = ((_load2(partial, 52, 0) + _load2(partial, 53, 0))
+                          + (_load2(partial, 54, 0) + _load2(partial, 55, 0)))
+        slope_5 = ((_load2(partial, 56, 0) + _load2(partial, 57, 0))
+                          + (_load2(partial, 58, 0) + _load2(partial, 59, 0)))
 
         u_dot = u_dot_mid
         r_1 = road_mid_1
@@ -4558,68 +4148,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta2 = start_7 + dt * theta2_dot
         theta2_dot = start_rate_7 + dt * vehicle_acceleration_7
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        deflection_4_0 = _splat(0.0)
-        deflection_4_1 = _splat(0.0)
-        deflection_4_2 = _splat(0.0)
-        deflection_4_3 = _splat(0.0)
-        velocity_4_0 = _splat(0.0)
-        velocity_4_1 = _splat(0.0)
-        velocity_4_2 = _splat(0.0)
-        velocity_4_3 = _splat(0.0)
-        slope_4_0 = _splat(0.0)
-        slope_4_1 = _splat(0.0)
-        slope_4_2 = _splat(0.0)
-        slope_4_3 = _splat(0.0)
-        deflection_5_0 = _splat(0.0)
-        deflection_5_1 = _splat(0.0)
-        deflection_5_2 = _splat(0.0)
-        deflection_5_3 = _splat(0.0)
-        velocity_5_0 = _splat(0.0)
-        velocity_5_1 = _splat(0.0)
-        velocity_5_2 = _splat(0.0)
-        velocity_5_3 = _splat(0.0)
-        slope_5_0 = _splat(0.0)
-        slope_5_1 = _splat(0.0)
-        slope_5_2 = _splat(0.0)
-        slope_5_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -4641,147 +4171,52 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + dt * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[final + 5, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[final + 6, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[final + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[final + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[final + 7, j] * position
-            deflection_4_0 = deflection_4_0 + shapes[final + 3, j] * position
-            velocity_4_0 = velocity_4_0 + shapes[final + 3, j] * rate
-            slope_4_0 = slope_4_0 + shapes[final + 8, j] * position
-            deflection_5_0 = deflection_5_0 + shapes[final + 4, j] * position
-            velocity_5_0 = velocity_5_0 + shapes[final + 4, j] * rate
-            slope_5_0 = slope_5_0 + shapes[final + 9, j] * position
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 5, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 6, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 7, j]
-            phi_4 = shapes[middle + 3, j]
-            dphi_4 = shapes[middle + 8, j]
-            phi_5 = shapes[middle + 4, j]
-            dphi_5 = shapes[middle + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[final + 5, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[final + 6, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[final + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[final + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[final + 7, j] * position
-            deflection_4_1 = deflection_4_1 + shapes[final + 3, j] * position
-            velocity_4_1 = velocity_4_1 + shapes[final + 3, j] * rate
-            slope_4_1 = slope_4_1 + shapes[final + 8, j] * position
-            deflection_5_1 = deflection_5_1 + shapes[final + 4, j] * position
-            velocity_5_1 = velocity_5_1 + shapes[final + 4, j] * rate
-            slope_5_1 = slope_5_1 + shapes[final + 9, j] * position
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 5, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 6, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 7, j]
-            phi_4 = shapes[middle + 3, j]
-            dphi_4 = shapes[middle + 8, j]
-            phi_5 = shapes[middle + 4, j]
-            dphi_5 = shapes[middle + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[final + 5, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[final + 6, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[final + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[final + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[final + 7, j] * position
-            deflection_4_2 = deflection_4_2 + shapes[final + 3, j] * position
-            velocity_4_2 = velocity_4_2 + shapes[final + 3, j] * rate
-            slope_4_2 = slope_4_2 + shapes[final + 8, j] * position
-            deflection_5_2 = deflection_5_2 + shapes[final + 4, j] * position
-            velocity_5_2 = velocity_5_2 + shapes[final + 4, j] * rate
-            slope_5_2 = slope_5_2 + shapes[final + 9, j] * position
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 5, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 6, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 7, j]
-            phi_4 = shapes[middle + 3, j]
-            dphi_4 = shapes[middle + 8, j]
-            phi_5 = shapes[middle + 4, j]
-            dphi_5 = shapes[middle + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[final + 5, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[final + 6, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[final + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[final + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[final + 7, j] * position
-            deflection_4_3 = deflection_4_3 + shapes[final + 3, j] * position
-            velocity_4_3 = velocity_4_3 + shapes[final + 3, j] * rate
-            slope_4_3 = slope_4_3 + shapes[final + 8, j] * position
-            deflection_5_3 = deflection_5_3 + shapes[final + 4, j] * position
-            velocity_5_3 = velocity_5_3 + shapes[final + 4, j] * rate
-            slope_5_3 = slope_5_3 + shapes[final + 9, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
-        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
-        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
-        slope_4 = (slope_4_0 + slope_4_1) + (slope_4_2 + slope_4_3)
-        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
-        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
-        slope_5 = (slope_5_0 + slope_5_1) + (slope_5_2 + slope_5_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[final + 5, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[final + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[final + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[final + 6, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[final + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[final + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[final + 7, j] * position)
+            _store2(partial, 36 + lane, 0, _load2(partial, 36 + lane, 0) + shapes[final + 3, j] * position)
+            _store2(partial, 40 + lane, 0, _load2(partial, 40 + lane, 0) + shapes[final + 3, j] * rate)
+            _store2(partial, 44 + lane, 0, _load2(partial, 44 + lane, 0) + shapes[final + 8, j] * position)
+            _store2(partial, 48 + lane, 0, _load2(partial, 48 + lane, 0) + shapes[final + 4, j] * position)
+            _store2(partial, 52 + lane, 0, _load2(partial, 52 + lane, 0) + shapes[final + 4, j] * rate)
+            _store2(partial, 56 + lane, 0, _load2(partial, 56 + lane, 0) + shapes[final + 9, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
+        deflection_4 = ((_load2(partial, 36, 0) + _load2(partial, 37, 0))
+                          + (_load2(partial, 38, 0) + _load2(partial, 39, 0)))
+        velocity_4 = ((_load2(partial, 40, 0) + _load2(partial, 41, 0))
+                          + (_load2(partial, 42, 0) + _load2(partial, 43, 0)))
+        slope_4 = ((_load2(partial, 44, 0) + _load2(partial, 45, 0))
+                          + (_load2(partial, 46, 0) + _load2(partial, 47, 0)))
+        deflection_5 = ((_load2(partial, 48, 0) + _load2(partial, 49, 0))
+                          + (_load2(partial, 50, 0) + _load2(partial, 51, 0)))
+        velocity_5 = ((_load2(partial, 52, 0) + _load2(partial, 53, 0))
+                          + (_load2(partial, 54, 0) + _load2(partial, 55, 0)))
+        slope_5 = ((_load2(partial, 56, 0) + _load2(partial, 57, 0))
+                          + (_load2(partial, 58, 0) + _load2(partial, 59, 0)))
 
         u_dot = u_dot_end
         r_1 = road_end_1
@@ -4862,68 +4297,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta2 = start_7
         theta2_dot = start_rate_7
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        deflection_4_0 = _splat(0.0)
-        deflection_4_1 = _splat(0.0)
-        deflection_4_2 = _splat(0.0)
-        deflection_4_3 = _splat(0.0)
-        velocity_4_0 = _splat(0.0)
-        velocity_4_1 = _splat(0.0)
-        velocity_4_2 = _splat(0.0)
-        velocity_4_3 = _splat(0.0)
-        slope_4_0 = _splat(0.0)
-        slope_4_1 = _splat(0.0)
-        slope_4_2 = _splat(0.0)
-        slope_4_3 = _splat(0.0)
-        deflection_5_0 = _splat(0.0)
-        deflection_5_1 = _splat(0.0)
-        deflection_5_2 = _splat(0.0)
-        deflection_5_3 = _splat(0.0)
-        velocity_5_0 = _splat(0.0)
-        velocity_5_1 = _splat(0.0)
-        velocity_5_2 = _splat(0.0)
-        velocity_5_3 = _splat(0.0)
-        slope_5_0 = _splat(0.0)
-        slope_5_1 = _splat(0.0)
-        slope_5_2 = _splat(0.0)
-        slope_5_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -4943,141 +4318,52 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
             _store2(xq, j, 0, position)
             _store2(xqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[final + 5, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[final + 6, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[final + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[final + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[final + 7, j] * position
-            deflection_4_0 = deflection_4_0 + shapes[final + 3, j] * position
-            velocity_4_0 = velocity_4_0 + shapes[final + 3, j] * rate
-            slope_4_0 = slope_4_0 + shapes[final + 8, j] * position
-            deflection_5_0 = deflection_5_0 + shapes[final + 4, j] * position
-            velocity_5_0 = velocity_5_0 + shapes[final + 4, j] * rate
-            slope_5_0 = slope_5_0 + shapes[final + 9, j] * position
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 5, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 6, j]
-            phi_3 = shapes[final + 2, j]
-            dphi_3 = shapes[final + 7, j]
-            phi_4 = shapes[final + 3, j]
-            dphi_4 = shapes[final + 8, j]
-            phi_5 = shapes[final + 4, j]
-            dphi_5 = shapes[final + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[final + 5, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[final + 6, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[final + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[final + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[final + 7, j] * position
-            deflection_4_1 = deflection_4_1 + shapes[final + 3, j] * position
-            velocity_4_1 = velocity_4_1 + shapes[final + 3, j] * rate
-            slope_4_1 = slope_4_1 + shapes[final + 8, j] * position
-            deflection_5_1 = deflection_5_1 + shapes[final + 4, j] * position
-            velocity_5_1 = velocity_5_1 + shapes[final + 4, j] * rate
-            slope_5_1 = slope_5_1 + shapes[final + 9, j] * position
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 5, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 6, j]
-            phi_3 = shapes[final + 2, j]
-            dphi_3 = shapes[final + 7, j]
-            phi_4 = shapes[final + 3, j]
-            dphi_4 = shapes[final + 8, j]
-            phi_5 = shapes[final + 4, j]
-            dphi_5 = shapes[final + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[final + 5, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[final + 6, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[final + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[final + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[final + 7, j] * position
-            deflection_4_2 = deflection_4_2 + shapes[final + 3, j] * position
-            velocity_4_2 = velocity_4_2 + shapes[final + 3, j] * rate
-            slope_4_2 = slope_4_2 + shapes[final + 8, j] * position
-            deflection_5_2 = deflection_5_2 + shapes[final + 4, j] * position
-            velocity_5_2 = velocity_5_2 + shapes[final + 4, j] * rate
-            slope_5_2 = slope_5_2 + shapes[final + 9, j] * position
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 5, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 6, j]
-            phi_3 = shapes[final + 2, j]
-            dphi_3 = shapes[final + 7, j]
-            phi_4 = shapes[final + 3, j]
-            dphi_4 = shapes[final + 8, j]
-            phi_5 = shapes[final + 4, j]
-            dphi_5 = shapes[final + 9, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 + contact_load_4*phi_4 + contact_load_5*phi_5 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[final + 5, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[final + 6, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[final + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[final + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[final + 7, j] * position
-            deflection_4_3 = deflection_4_3 + shapes[final + 3, j] * position
-            velocity_4_3 = velocity_4_3 + shapes[final + 3, j] * rate
-            slope_4_3 = slope_4_3 + shapes[final + 8, j] * position
-            deflection_5_3 = deflection_5_3 + shapes[final + 4, j] * position
-            velocity_5_3 = velocity_5_3 + shapes[final + 4, j] * rate
-            slope_5_3 = slope_5_3 + shapes[final + 9, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
-        deflection_4 = (deflection_4_0 + deflection_4_1) + (deflection_4_2 + deflection_4_3)
-        velocity_4 = (velocity_4_0 + velocity_4_1) + (velocity_4_2 + velocity_4_3)
-        slope_4 = (slope_4_0 + slope_4_1) + (slope_4_2 + slope_4_3)
-        deflection_5 = (deflection_5_0 + deflection_5_1) + (deflection_5_2 + deflection_5_3)
-        velocity_5 = (velocity_5_0 + velocity_5_1) + (velocity_5_2 + velocity_5_3)
-        slope_5 = (slope_5_0 + slope_5_1) + (slope_5_2 + slope_5_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[final + 5, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[final + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[final + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[final + 6, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[final + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[final + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[final + 7, j] * position)
+            _store2(partial, 36 + lane, 0, _load2(partial, 36 + lane, 0) + shapes[final + 3, j] * position)
+            _store2(partial, 40 + lane, 0, _load2(partial, 40 + lane, 0) + shapes[final + 3, j] * rate)
+            _store2(partial, 44 + lane, 0, _load2(partial, 44 + lane, 0) + shapes[final + 8, j] * position)
+            _store2(partial, 48 + lane, 0, _load2(partial, 48 + lane, 0) + shapes[final + 4, j] * position)
+            _store2(partial, 52 + lane, 0, _load2(partial, 52 + lane, 0) + shapes[final + 4, j] * rate)
+            _store2(partial, 56 + lane, 0, _load2(partial, 56 + lane, 0) + shapes[final + 9, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
+        deflection_4 = ((_load2(partial, 36, 0) + _load2(partial, 37, 0))
+                          + (_load2(partial, 38, 0) + _load2(partial, 39, 0)))
+        velocity_4 = ((_load2(partial, 40, 0) + _load2(partial, 41, 0))
+                          + (_load2(partial, 42, 0) + _load2(partial, 43, 0)))
+        slope_4 = ((_load2(partial, 44, 0) + _load2(partial, 45, 0))
+                          + (_load2(partial, 46, 0) + _load2(partial, 47, 0)))
+        deflection_5 = ((_load2(partial, 48, 0) + _load2(partial, 49, 0))
+                          + (_load2(partial, 50, 0) + _load2(partial, 51, 0)))
+        velocity_5 = ((_load2(partial, 52, 0) + _load2(partial, 53, 0))
+                          + (_load2(partial, 54, 0) + _load2(partial, 55, 0)))
+        slope_5 = ((_load2(partial, 56, 0) + _load2(partial, 57, 0))
+                          + (_load2(partial, 58, 0) + _load2(partial, 59, 0)))
 
         bad = False
         for c in range(CASES):

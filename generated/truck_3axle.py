@@ -1,4 +1,4 @@
-# vbi-generated: sha256=39f0bfdad8314167dd116a7b729e83444a880015aab2710d3c1fa0a993be76d1
+# vbi-generated: sha256=41914a0314d4ad4a752ea1636a90bc2acee351d22350445b66eb826245f70178
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "39f0bfdad8314167dd116a7b729e83444a880015aab2710d3c1fa0a993be76d1"
+INPUT_HASH = "41914a0314d4ad4a752ea1636a90bc2acee351d22350445b66eb826245f70178"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
@@ -2433,100 +2433,39 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     xi = u + -b2 - 1/2*s2
     Lambda_3 = 1.0 if 0.0 < xi < L else 0.0
     gamma_3 = 1.0
-    deflection_1_0 = _splat(0.0)
-    deflection_1_1 = _splat(0.0)
-    deflection_1_2 = _splat(0.0)
-    deflection_1_3 = _splat(0.0)
-    velocity_1_0 = _splat(0.0)
-    velocity_1_1 = _splat(0.0)
-    velocity_1_2 = _splat(0.0)
-    velocity_1_3 = _splat(0.0)
-    slope_1_0 = _splat(0.0)
-    slope_1_1 = _splat(0.0)
-    slope_1_2 = _splat(0.0)
-    slope_1_3 = _splat(0.0)
-    deflection_2_0 = _splat(0.0)
-    deflection_2_1 = _splat(0.0)
-    deflection_2_2 = _splat(0.0)
-    deflection_2_3 = _splat(0.0)
-    velocity_2_0 = _splat(0.0)
-    velocity_2_1 = _splat(0.0)
-    velocity_2_2 = _splat(0.0)
-    velocity_2_3 = _splat(0.0)
-    slope_2_0 = _splat(0.0)
-    slope_2_1 = _splat(0.0)
-    slope_2_2 = _splat(0.0)
-    slope_2_3 = _splat(0.0)
-    deflection_3_0 = _splat(0.0)
-    deflection_3_1 = _splat(0.0)
-    deflection_3_2 = _splat(0.0)
-    deflection_3_3 = _splat(0.0)
-    velocity_3_0 = _splat(0.0)
-    velocity_3_1 = _splat(0.0)
-    velocity_3_2 = _splat(0.0)
-    velocity_3_3 = _splat(0.0)
-    slope_3_0 = _splat(0.0)
-    slope_3_1 = _splat(0.0)
-    slope_3_2 = _splat(0.0)
-    slope_3_3 = _splat(0.0)
-    for block in range(0, npad, LANES):
-        j = block + 0
+    # the contact sums' LANES partial sums, a row each (LANES rows per sum)
+    partial = numpy.zeros((9 * LANES, CASES))
+    for j in range(npad):
         position = _load2(xq, j, 0)
         rate = _load2(xqd, j, 0)
-        deflection_1_0 = deflection_1_0 + shapes[first + 0, j] * position
-        velocity_1_0 = velocity_1_0 + shapes[first + 0, j] * rate
-        slope_1_0 = slope_1_0 + shapes[first + 3, j] * position
-        deflection_2_0 = deflection_2_0 + shapes[first + 1, j] * position
-        velocity_2_0 = velocity_2_0 + shapes[first + 1, j] * rate
-        slope_2_0 = slope_2_0 + shapes[first + 4, j] * position
-        deflection_3_0 = deflection_3_0 + shapes[first + 2, j] * position
-        velocity_3_0 = velocity_3_0 + shapes[first + 2, j] * rate
-        slope_3_0 = slope_3_0 + shapes[first + 5, j] * position
-        j = block + 1
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_1 = deflection_1_1 + shapes[first + 0, j] * position
-        velocity_1_1 = velocity_1_1 + shapes[first + 0, j] * rate
-        slope_1_1 = slope_1_1 + shapes[first + 3, j] * position
-        deflection_2_1 = deflection_2_1 + shapes[first + 1, j] * position
-        velocity_2_1 = velocity_2_1 + shapes[first + 1, j] * rate
-        slope_2_1 = slope_2_1 + shapes[first + 4, j] * position
-        deflection_3_1 = deflection_3_1 + shapes[first + 2, j] * position
-        velocity_3_1 = velocity_3_1 + shapes[first + 2, j] * rate
-        slope_3_1 = slope_3_1 + shapes[first + 5, j] * position
-        j = block + 2
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_2 = deflection_1_2 + shapes[first + 0, j] * position
-        velocity_1_2 = velocity_1_2 + shapes[first + 0, j] * rate
-        slope_1_2 = slope_1_2 + shapes[first + 3, j] * position
-        deflection_2_2 = deflection_2_2 + shapes[first + 1, j] * position
-        velocity_2_2 = velocity_2_2 + shapes[first + 1, j] * rate
-        slope_2_2 = slope_2_2 + shapes[first + 4, j] * position
-        deflection_3_2 = deflection_3_2 + shapes[first + 2, j] * position
-        velocity_3_2 = velocity_3_2 + shapes[first + 2, j] * rate
-        slope_3_2 = slope_3_2 + shapes[first + 5, j] * position
-        j = block + 3
-        position = _load2(xq, j, 0)
-        rate = _load2(xqd, j, 0)
-        deflection_1_3 = deflection_1_3 + shapes[first + 0, j] * position
-        velocity_1_3 = velocity_1_3 + shapes[first + 0, j] * rate
-        slope_1_3 = slope_1_3 + shapes[first + 3, j] * position
-        deflection_2_3 = deflection_2_3 + shapes[first + 1, j] * position
-        velocity_2_3 = velocity_2_3 + shapes[first + 1, j] * rate
-        slope_2_3 = slope_2_3 + shapes[first + 4, j] * position
-        deflection_3_3 = deflection_3_3 + shapes[first + 2, j] * position
-        velocity_3_3 = velocity_3_3 + shapes[first + 2, j] * rate
-        slope_3_3 = slope_3_3 + shapes[first + 5, j] * position
-    deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-    velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-    slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-    deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-    velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-    slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-    deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-    velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-    slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
+        lane = j % LANES
+        _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[first + 0, j] * position)
+        _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[first + 0, j] * rate)
+        _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[first + 3, j] * position)
+        _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[first + 1, j] * position)
+        _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[first + 1, j] * rate)
+        _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[first + 4, j] * position)
+        _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[first + 2, j] * position)
+        _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[first + 2, j] * rate)
+        _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[first + 5, j] * position)
+    deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                      + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+    velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                      + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+    slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                      + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+    deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                      + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+    velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                      + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+    slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                      + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+    deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                      + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+    velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                      + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+    slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                      + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
     u_ddot = a
     n_steps = time.shape[0] - 1
     for s in range(n_steps + 1):
@@ -2672,44 +2611,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta = start_4 + half * theta_dot
         theta_dot = start_rate_4 + half * vehicle_acceleration_4
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(xq, j, 0)
             q_i_dot = _load2(xqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -2728,108 +2631,34 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[middle + 3, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[middle + 4, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[middle + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[middle + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[middle + 5, j] * position
-            j = block + 1
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 3, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 4, j]
-            phi_3 = shapes[first + 2, j]
-            dphi_3 = shapes[first + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[middle + 3, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[middle + 4, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[middle + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[middle + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[middle + 5, j] * position
-            j = block + 2
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 3, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 4, j]
-            phi_3 = shapes[first + 2, j]
-            dphi_3 = shapes[first + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[middle + 3, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[middle + 4, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[middle + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[middle + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[middle + 5, j] * position
-            j = block + 3
-            q_i = _load2(xq, j, 0)
-            q_i_dot = _load2(xqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[first + 0, j]
-            dphi_1 = shapes[first + 3, j]
-            phi_2 = shapes[first + 1, j]
-            dphi_2 = shapes[first + 4, j]
-            phi_3 = shapes[first + 2, j]
-            dphi_3 = shapes[first + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(qdd, j, 0, mode_acceleration)
-            _store2(increment_q, j, 0, q_i_dot)
-            _store2(increment_qd, j, 0, mode_acceleration)
-            position = q_i + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[middle + 3, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[middle + 4, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[middle + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[middle + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[middle + 5, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[middle + 3, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[middle + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[middle + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[middle + 4, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[middle + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[middle + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[middle + 5, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
 
         for j in range(n_modes):
             _store2(accelerations, s, CASES * (N_VEHICLE + j), _load2(qdd, j, 0))
@@ -2888,44 +2717,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta = start_4 + half * theta_dot
         theta_dot = start_rate_4 + half * vehicle_acceleration_4
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -2943,105 +2736,34 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + half * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[middle + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[middle + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[middle + 3, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[middle + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[middle + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[middle + 4, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[middle + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[middle + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[middle + 5, j] * position
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 3, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 4, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[middle + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[middle + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[middle + 3, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[middle + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[middle + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[middle + 4, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[middle + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[middle + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[middle + 5, j] * position
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 3, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 4, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[middle + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[middle + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[middle + 3, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[middle + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[middle + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[middle + 4, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[middle + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[middle + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[middle + 5, j] * position
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 3, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 4, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + half * q_i_dot
-            rate = _load2(xqd, j, 0) + half * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[middle + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[middle + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[middle + 3, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[middle + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[middle + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[middle + 4, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[middle + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[middle + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[middle + 5, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[middle + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[middle + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[middle + 3, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[middle + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[middle + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[middle + 4, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[middle + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[middle + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[middle + 5, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
 
         u_dot = u_dot_mid
         r_1 = road_mid_1
@@ -3098,44 +2820,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta = start_4 + dt * theta_dot
         theta_dot = start_rate_4 + dt * vehicle_acceleration_4
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -3153,105 +2839,34 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + dt * mode_acceleration
             _store2(zq, j, 0, position)
             _store2(zqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[final + 3, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[final + 4, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[final + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[final + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[final + 5, j] * position
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 3, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 4, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[final + 3, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[final + 4, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[final + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[final + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[final + 5, j] * position
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 3, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 4, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[final + 3, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[final + 4, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[final + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[final + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[final + 5, j] * position
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[middle + 0, j]
-            dphi_1 = shapes[middle + 3, j]
-            phi_2 = shapes[middle + 1, j]
-            dphi_2 = shapes[middle + 4, j]
-            phi_3 = shapes[middle + 2, j]
-            dphi_3 = shapes[middle + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            _store2(increment_q, j, 0, _load2(increment_q, j, 0) + 2.0 * q_i_dot)
-            _store2(increment_qd, j, 0, _load2(increment_qd, j, 0) + 2.0 * mode_acceleration)
-            position = _load2(xq, j, 0) + dt * q_i_dot
-            rate = _load2(xqd, j, 0) + dt * mode_acceleration
-            _store2(zq, j, 0, position)
-            _store2(zqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[final + 3, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[final + 4, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[final + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[final + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[final + 5, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[final + 3, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[final + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[final + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[final + 4, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[final + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[final + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[final + 5, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
 
         u_dot = u_dot_end
         r_1 = road_end_1
@@ -3308,44 +2923,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         theta = start_4
         theta_dot = start_rate_4
 
-        deflection_1_0 = _splat(0.0)
-        deflection_1_1 = _splat(0.0)
-        deflection_1_2 = _splat(0.0)
-        deflection_1_3 = _splat(0.0)
-        velocity_1_0 = _splat(0.0)
-        velocity_1_1 = _splat(0.0)
-        velocity_1_2 = _splat(0.0)
-        velocity_1_3 = _splat(0.0)
-        slope_1_0 = _splat(0.0)
-        slope_1_1 = _splat(0.0)
-        slope_1_2 = _splat(0.0)
-        slope_1_3 = _splat(0.0)
-        deflection_2_0 = _splat(0.0)
-        deflection_2_1 = _splat(0.0)
-        deflection_2_2 = _splat(0.0)
-        deflection_2_3 = _splat(0.0)
-        velocity_2_0 = _splat(0.0)
-        velocity_2_1 = _splat(0.0)
-        velocity_2_2 = _splat(0.0)
-        velocity_2_3 = _splat(0.0)
-        slope_2_0 = _splat(0.0)
-        slope_2_1 = _splat(0.0)
-        slope_2_2 = _splat(0.0)
-        slope_2_3 = _splat(0.0)
-        deflection_3_0 = _splat(0.0)
-        deflection_3_1 = _splat(0.0)
-        deflection_3_2 = _splat(0.0)
-        deflection_3_3 = _splat(0.0)
-        velocity_3_0 = _splat(0.0)
-        velocity_3_1 = _splat(0.0)
-        velocity_3_2 = _splat(0.0)
-        velocity_3_3 = _splat(0.0)
-        slope_3_0 = _splat(0.0)
-        slope_3_1 = _splat(0.0)
-        slope_3_2 = _splat(0.0)
-        slope_3_3 = _splat(0.0)
-        for block in range(0, npad, LANES):
-            j = block + 0
+        partial[:, :] = 0.0
+        for j in range(npad):
             q_i = _load2(zq, j, 0)
             q_i_dot = _load2(zqd, j, 0)
             omega2_i = _load2(omega2, j, 0)
@@ -3361,99 +2940,34 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
             _store2(xq, j, 0, position)
             _store2(xqd, j, 0, rate)
-            deflection_1_0 = deflection_1_0 + shapes[final + 0, j] * position
-            velocity_1_0 = velocity_1_0 + shapes[final + 0, j] * rate
-            slope_1_0 = slope_1_0 + shapes[final + 3, j] * position
-            deflection_2_0 = deflection_2_0 + shapes[final + 1, j] * position
-            velocity_2_0 = velocity_2_0 + shapes[final + 1, j] * rate
-            slope_2_0 = slope_2_0 + shapes[final + 4, j] * position
-            deflection_3_0 = deflection_3_0 + shapes[final + 2, j] * position
-            velocity_3_0 = velocity_3_0 + shapes[final + 2, j] * rate
-            slope_3_0 = slope_3_0 + shapes[final + 5, j] * position
-            j = block + 1
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 3, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 4, j]
-            phi_3 = shapes[final + 2, j]
-            dphi_3 = shapes[final + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_1 = deflection_1_1 + shapes[final + 0, j] * position
-            velocity_1_1 = velocity_1_1 + shapes[final + 0, j] * rate
-            slope_1_1 = slope_1_1 + shapes[final + 3, j] * position
-            deflection_2_1 = deflection_2_1 + shapes[final + 1, j] * position
-            velocity_2_1 = velocity_2_1 + shapes[final + 1, j] * rate
-            slope_2_1 = slope_2_1 + shapes[final + 4, j] * position
-            deflection_3_1 = deflection_3_1 + shapes[final + 2, j] * position
-            velocity_3_1 = velocity_3_1 + shapes[final + 2, j] * rate
-            slope_3_1 = slope_3_1 + shapes[final + 5, j] * position
-            j = block + 2
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 3, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 4, j]
-            phi_3 = shapes[final + 2, j]
-            dphi_3 = shapes[final + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_2 = deflection_1_2 + shapes[final + 0, j] * position
-            velocity_1_2 = velocity_1_2 + shapes[final + 0, j] * rate
-            slope_1_2 = slope_1_2 + shapes[final + 3, j] * position
-            deflection_2_2 = deflection_2_2 + shapes[final + 1, j] * position
-            velocity_2_2 = velocity_2_2 + shapes[final + 1, j] * rate
-            slope_2_2 = slope_2_2 + shapes[final + 4, j] * position
-            deflection_3_2 = deflection_3_2 + shapes[final + 2, j] * position
-            velocity_3_2 = velocity_3_2 + shapes[final + 2, j] * rate
-            slope_3_2 = slope_3_2 + shapes[final + 5, j] * position
-            j = block + 3
-            q_i = _load2(zq, j, 0)
-            q_i_dot = _load2(zqd, j, 0)
-            omega2_i = _load2(omega2, j, 0)
-            damping_i = _load2(damping, j, 0)
-            phi_1 = shapes[final + 0, j]
-            dphi_1 = shapes[final + 3, j]
-            phi_2 = shapes[final + 1, j]
-            dphi_2 = shapes[final + 4, j]
-            phi_3 = shapes[final + 2, j]
-            dphi_3 = shapes[final + 5, j]
-            mode_acceleration = contact_load_1*phi_1 + contact_load_2*phi_2 + contact_load_3*phi_3 - damping_i*q_i_dot - omega2_i*q_i
-            position = _load2(xq, j, 0) + sixth * (_load2(increment_q, j, 0) + q_i_dot)
-            rate = _load2(xqd, j, 0) + sixth * (_load2(increment_qd, j, 0) + mode_acceleration)
-            _store2(xq, j, 0, position)
-            _store2(xqd, j, 0, rate)
-            deflection_1_3 = deflection_1_3 + shapes[final + 0, j] * position
-            velocity_1_3 = velocity_1_3 + shapes[final + 0, j] * rate
-            slope_1_3 = slope_1_3 + shapes[final + 3, j] * position
-            deflection_2_3 = deflection_2_3 + shapes[final + 1, j] * position
-            velocity_2_3 = velocity_2_3 + shapes[final + 1, j] * rate
-            slope_2_3 = slope_2_3 + shapes[final + 4, j] * position
-            deflection_3_3 = deflection_3_3 + shapes[final + 2, j] * position
-            velocity_3_3 = velocity_3_3 + shapes[final + 2, j] * rate
-            slope_3_3 = slope_3_3 + shapes[final + 5, j] * position
-        deflection_1 = (deflection_1_0 + deflection_1_1) + (deflection_1_2 + deflection_1_3)
-        velocity_1 = (velocity_1_0 + velocity_1_1) + (velocity_1_2 + velocity_1_3)
-        slope_1 = (slope_1_0 + slope_1_1) + (slope_1_2 + slope_1_3)
-        deflection_2 = (deflection_2_0 + deflection_2_1) + (deflection_2_2 + deflection_2_3)
-        velocity_2 = (velocity_2_0 + velocity_2_1) + (velocity_2_2 + velocity_2_3)
-        slope_2 = (slope_2_0 + slope_2_1) + (slope_2_2 + slope_2_3)
-        deflection_3 = (deflection_3_0 + deflection_3_1) + (deflection_3_2 + deflection_3_3)
-        velocity_3 = (velocity_3_0 + velocity_3_1) + (velocity_3_2 + velocity_3_3)
-        slope_3 = (slope_3_0 + slope_3_1) + (slope_3_2 + slope_3_3)
+            lane = j % LANES
+            _store2(partial, 0 + lane, 0, _load2(partial, 0 + lane, 0) + shapes[final + 0, j] * position)
+            _store2(partial, 4 + lane, 0, _load2(partial, 4 + lane, 0) + shapes[final + 0, j] * rate)
+            _store2(partial, 8 + lane, 0, _load2(partial, 8 + lane, 0) + shapes[final + 3, j] * position)
+            _store2(partial, 12 + lane, 0, _load2(partial, 12 + lane, 0) + shapes[final + 1, j] * position)
+            _store2(partial, 16 + lane, 0, _load2(partial, 16 + lane, 0) + shapes[final + 1, j] * rate)
+            _store2(partial, 20 + lane, 0, _load2(partial, 20 + lane, 0) + shapes[final + 4, j] * position)
+            _store2(partial, 24 + lane, 0, _load2(partial, 24 + lane, 0) + shapes[final + 2, j] * position)
+            _store2(partial, 28 + lane, 0, _load2(partial, 28 + lane, 0) + shapes[final + 2, j] * rate)
+            _store2(partial, 32 + lane, 0, _load2(partial, 32 + lane, 0) + shapes[final + 5, j] * position)
+        deflection_1 = ((_load2(partial, 0, 0) + _load2(partial, 1, 0))
+                          + (_load2(partial, 2, 0) + _load2(partial, 3, 0)))
+        velocity_1 = ((_load2(partial, 4, 0) + _load2(partial, 5, 0))
+                          + (_load2(partial, 6, 0) + _load2(partial, 7, 0)))
+        slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
+                          + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
+        deflection_2 = ((_load2(partial, 12, 0) + _load2(partial, 13, 0))
+                          + (_load2(partial, 14, 0) + _load2(partial, 15, 0)))
+        velocity_2 = ((_load2(partial, 16, 0) + _load2(partial, 17, 0))
+                          + (_load2(partial, 18, 0) + _load2(partial, 19, 0)))
+        slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
+                          + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
+        deflection_3 = ((_load2(partial, 24, 0) + _load2(partial, 25, 0))
+                          + (_load2(partial, 26, 0) + _load2(partial, 27, 0)))
+        velocity_3 = ((_load2(partial, 28, 0) + _load2(partial, 29, 0))
+                          + (_load2(partial, 30, 0) + _load2(partial, 31, 0)))
+        slope_3 = ((_load2(partial, 32, 0) + _load2(partial, 33, 0))
+                          + (_load2(partial, 34, 0) + _load2(partial, 35, 0)))
 
         bad = False
         for c in range(CASES):

@@ -293,12 +293,13 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
     return groups, sorted(alone)
 
 
-def integrate(kernel, arguments) -> np.ndarray:
+def integrate(kernel, arguments, together: bool = True) -> np.ndarray:
     """The kernel's crossing_metrics for each case of packed arguments (those of its
     rk4_batch, the same numbers; crossing_metrics_bonded for bonded tyres where the model
-    has the fused loop), on numba.get_num_threads() threads, one case at a time per thread
-    (the kernels run without the GIL); the metrics array, or SimulationError naming the
-    first failed case. Threads rather than rk4_batch's prange: the parallel loop's first
+    has the fused loop; crossing_metrics_bonded_cases for up to CASES bonded cases that
+    can share a call, `_lane_groups`, unless together is False), on
+    numba.get_num_threads() threads, one call at a time per thread (the kernels run
+    without the GIL); the metrics array, or SimulationError naming the first failed case. Threads rather than rk4_batch's prange: the parallel loop's first
     compilation links and re-optimises every kernel it calls (15 to 30 s per model, cold),
     and this path never compiles it; nor the general loop, for bonded tyres."""
     (times, time_start, states0, state_start, params, bridges, bridge_start, probes,
@@ -348,7 +349,8 @@ def integrate(kernel, arguments) -> np.ndarray:
         metrics[members] = out[:len(members)]
         failed[members] = -1
 
-    groups, alone = _lane_groups(kernel, arguments)
+    groups, alone = (_lane_groups(kernel, arguments) if together
+                     else ([], list(range(len(params)))))
     work = [(together, g) for g in groups] + [(one, i) for i in alone]
     _map(lambda item: item[0](item[1]), work, min(numba.get_num_threads(), len(work)))
     shared = np.flatnonzero(first != np.arange(len(first)))
