@@ -299,9 +299,10 @@ def integrate(kernel, arguments, together: bool = True) -> np.ndarray:
     has the fused loop; crossing_metrics_bonded_cases for up to CASES bonded cases that
     can share a call, `_lane_groups`, unless together is False), on
     numba.get_num_threads() threads, one call at a time per thread (the kernels run
-    without the GIL); the metrics array, or SimulationError naming the first failed case. Threads rather than rk4_batch's prange: the parallel loop's first
-    compilation links and re-optimises every kernel it calls (15 to 30 s per model, cold),
-    and this path never compiles it; nor the general loop, for bonded tyres."""
+    without the GIL); the metrics array, or SimulationError naming the first failed case.
+    Threads rather than rk4_batch's prange: the parallel loop's first compilation links
+    and re-optimises every kernel it calls (15 to 30 s per model, cold), and this path
+    never compiles it; nor the general loop, for bonded tyres."""
     (times, time_start, states0, state_start, params, bridges, bridge_start, probes,
      probe_start, roads, road_start, limits, unilateral, sos, fs_hz, weighted, metrics,
      failed) = arguments
@@ -328,7 +329,7 @@ def integrate(kernel, arguments, together: bool = True) -> np.ndarray:
             failed[i] = kernel.crossing_metrics(*case, unilateral[i], sos[i], fs_hz[i],
                                                 weighted, with_static, metrics[i])
 
-    def together(members):
+    def in_one_call(members):
         """CASES cases in one call of crossing_metrics_bonded_cases (padded with copies of
         the last; the copies' metrics dropped); one by one if any fails."""
         lanes = list(members) + [members[-1]] * (kernel.CASES - len(members))
@@ -351,7 +352,7 @@ def integrate(kernel, arguments, together: bool = True) -> np.ndarray:
 
     groups, alone = (_lane_groups(kernel, arguments) if together
                      else ([], list(range(len(params)))))
-    work = [(together, g) for g in groups] + [(one, i) for i in alone]
+    work = [(in_one_call, g) for g in groups] + [(one, i) for i in alone]
     _map(lambda item: item[0](item[1]), work, min(numba.get_num_threads(), len(work)))
     shared = np.flatnonzero(first != np.arange(len(first)))
     if shared.size:  # the static peaks of their first case of the same configuration
