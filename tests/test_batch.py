@@ -192,6 +192,28 @@ def test_a_realisation_from_its_configuration_equals_a_crossing_built_in_full(se
     np.testing.assert_array_equal(template.run()["y_s1_ddot"], Crossing(base).run()["y_s1_ddot"])
 
 
+def test_initial_state_is_static_equilibrium_on_its_own_road_from_one_shared_matrix():
+    """The initial state solves K q = -f(0) with K read once per configuration on a smooth
+    road (shared by the realisations) and f on the case's road: the vehicle's accelerations
+    there vanish (to rounding of the static loads), K is the matrix read on the rough road
+    to rounding, and the realisations' K is the template's own array."""
+    base = SCENARIOS[1].replace(**{"road.class": "E"})
+    template = Crossing(base)
+    rough = template.with_road_seed(base.replace(**{"road.seed": 77}))
+    assert rough.rest_stiffness() is template.rest_stiffness()
+    nv = template.kernel.N_VEHICLE
+    alone = np.zeros(template.kernel.HEADER)
+    alone[0] = template.bridge.length
+    for crossing in (template, rough):
+        state = crossing.initial_state()
+        assert np.abs(state[:nv]).max() > 1e-4  # the road at x = -approach lifts the tyres
+        A, f = crossing.system_matrix(0.0, bridge=alone, n_modes=0)
+        np.testing.assert_allclose(A[nv:, :nv], crossing.rest_stiffness(), rtol=1e-12,
+                                   atol=1e-12 * np.abs(A[nv:, :nv]).max())
+        accelerations = A[nv:, :nv] @ state[:nv] + f[nv:]
+        assert np.abs(accelerations).max() < 1e-12 * np.abs(f[nv:]).max() + 1e-9
+
+
 def test_prepare_by_configuration_equals_prepare_one_by_one():
     """batch.prepare with configuration keys (realisations share their configuration's
     bridge, grid and checks) gives the Crossings of preparing each case in full, and the

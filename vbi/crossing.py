@@ -112,6 +112,7 @@ class Crossing:
             scenario = scenario.replace(**{"vehicle.model": model})
         scenario.validate()
         self.scenario = scenario
+        self._rest_stiffness = None
         self.kernel = load(scenario.model, scenario.run.surface_velocity)
         if scenario.run.contact == "unilateral" and all(
                 i < 0 for i, _, _ in self.kernel.TYRE_PARAMETERS):
@@ -165,6 +166,8 @@ class Crossing:
         alone (a study's realisations of one configuration): the same bridge, parameters,
         grid and checks (none of them reads the road's phases), the scenario's own road
         (its fields checked as by `Scenario.validate`)."""
+        if self.kernel.N_VEHICLE:
+            self.rest_stiffness()  # computed once, for every realisation
         crossing = copy.copy(self)
         crossing.scenario = scenario
         crossing.harmonics = road_module.from_config(scenario.road)
@@ -362,16 +365,32 @@ class Crossing:
 
     def initial_state(self) -> np.ndarray:
         """Static equilibrium on the road at t = 0: vehicle accelerations vanish with all
-        velocities zero and the bridge at rest. At t = 0 no contact is on the bridge (the
-        front one is at x = -approach <= 0), so the vehicle's equations alone decide it."""
+        velocities zero and the bridge at rest, K q = -f(0) with K the vehicle's
+        displacement columns (`rest_stiffness`) and f(0) its accelerations at rest on this
+        road. At t = 0 no contact is on the bridge (the front one is at x = -approach <= 0),
+        so the vehicle's equations alone decide it."""
         nv = self.kernel.N_VEHICLE
         state = np.zeros(2 * (nv + self.n_modes))
         if nv == 0:
             return state
-        A, f = self.system_matrix(0.0, columns=nv,
+        _, f = self.system_matrix(0.0, columns=0,
                                   bridge=_vehicle_alone_bridge(self.bridge.length), n_modes=0)
-        state[:nv] = np.linalg.solve(A[nv:2 * nv, :nv], -f[nv:2 * nv])
+        state[:nv] = np.linalg.solve(self.rest_stiffness(), -f[nv:2 * nv])
         return state
+
+    def rest_stiffness(self) -> np.ndarray:
+        """d(accelerations)/d(displacements) of the vehicle alone at t = 0 (1/s^2), read off
+        the kernel on a smooth road (the road enters f alone, never the matrix; on a rough
+        road each column would carry the rounding of r(x) subtracted again). Once per
+        configuration: kept, and shared by the crossings of `with_road_seed`."""
+        if self._rest_stiffness is None:
+            nv = self.kernel.N_VEHICLE
+            smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
+            A, _ = self.system_matrix(0.0, columns=nv, road=smooth, n_modes=0,
+                                      bridge=_vehicle_alone_bridge(self.bridge.length))
+            self._rest_stiffness = A[nv:2 * nv, :nv]
+            self._rest_stiffness.flags.writeable = False
+        return self._rest_stiffness
 
     def run(self, state0=None) -> Result:
         self._check_size()
