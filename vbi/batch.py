@@ -235,25 +235,45 @@ def pack(crossings) -> tuple:
             np.zeros((len(cases), n_metrics)), np.zeros(len(cases), dtype=np.int64))
 
 
+def _first_alike(keys, arrays) -> np.ndarray:
+    """For each case the first case of the same key (hashable, cheap) whose arrays (a tuple
+    per case, compared exactly: the time grid, shapes) are equal to its own."""
+    first = np.arange(len(keys))
+    buckets = {}
+    for i, key in enumerate(keys):
+        candidates = buckets.setdefault(key, [])
+        for j in candidates:
+            if all(np.array_equal(a, b) for a, b in zip(arrays[i], arrays[j], strict=True)):
+                first[i] = j
+                break
+        else:
+            candidates.append(i)
+    return first
+
+
+def _slices(arguments):
+    """Each case's time grid and bridge array (views into the packed arguments)."""
+    times, time_start, _, _, params, bridges, bridge_start = arguments[:7]
+    return ([times[time_start[i]:time_start[i + 1]] for i in range(len(params))],
+            [bridges[bridge_start[i]:bridge_start[i + 1]] for i in range(len(params))])
+
+
+def _grid_key(time) -> tuple:
+    return time.size, time[0], time[-1], time[time.size // 2]
+
+
 def _static_representatives(kernel, arguments) -> np.ndarray:
     """For each case of packed arguments the first case of the same time grid, parameters,
     bridge array, output points and contact law: its static deflection peaks are this
     case's (kernel.static_peaks reads nothing else), computed once for all of them (a
     study's road realisations and classes: a fifth of a case's time in the kernel)."""
-    (times, time_start, _, _, params, bridges, bridge_start, probes, probe_start, _, _, _,
-     unilateral) = arguments[:13]
-    first = np.arange(len(params))
-    seen = {}
-    for i in range(len(params)):
-        time = times[time_start[i]:time_start[i + 1]]
-        key = (time.size, time[0], time[-1], params[i].tobytes(),
-               bridges[bridge_start[i]:bridge_start[i + 1]].tobytes(),
-               probes[probe_start[i]:probe_start[i + 1]].tobytes(),
-               bool(bonded(kernel, unilateral[i])))
-        j = seen.setdefault(key, i)
-        if j != i and np.array_equal(time, times[time_start[j]:time_start[j + 1]]):
-            first[i] = j
-    return first
+    params, probes, probe_start, unilateral = (arguments[4], arguments[7], arguments[8],
+                                               arguments[12])
+    times, bridges = _slices(arguments)
+    keys = [(_grid_key(times[i]), params[i].tobytes(), bridges[i].tobytes(),
+             probes[probe_start[i]:probe_start[i + 1]].tobytes(),
+             bool(bonded(kernel, unilateral[i]))) for i in range(len(params))]
+    return _first_alike(keys, [(t,) for t in times])
 
 
 def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
@@ -262,27 +282,29 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
     tyres on the same time grid, SHARED_PARAMETERS (the motion and the contacts' offsets),
     bridge mode shapes (the bridge arrays but for omega^2 and damping), output points,
     sampling rate and state size, and road tables of one length, start and step."""
-    (times, time_start, _, state_start, params, bridges, bridge_start, probes, probe_start,
-     roads, road_start, _, unilateral, _, fs_hz) = arguments[:15]
+    (_, _, _, state_start, params, _, _, probes, probe_start, roads, road_start, _,
+     unilateral, _, fs_hz) = arguments[:15]
     if not hasattr(kernel, "rk4_bonded_cases"):
         return [], list(range(len(params)))
     shared = [kernel.PARAMETER_NAMES.index(p) for p in kernel.SHARED_PARAMETERS]
+    times, bridges = _slices(arguments)
     header = kernel.HEADER
-    alike = {}
-    alone = []
-    for i in range(len(params)):
-        if not bonded(kernel, unilateral[i]):
-            alone.append(i)
-            continue
-        bridge = bridges[bridge_start[i]:bridge_start[i + 1]]
-        modes = int(bridge[1])
+    together = [i for i in range(len(params)) if bonded(kernel, unilateral[i])]
+    shapes = [bridges[i][header + 2 * int(bridges[i][1]):] for i in together]
+    keys = []
+    for i in together:
         road = roads[road_start[i]:road_start[i + 1]]
-        key = (times[time_start[i]:time_start[i + 1]].tobytes(), params[i, shared].tobytes(),
-               bridge[:header].tobytes(), bridge[header + 2 * modes:].tobytes(),
-               probes[probe_start[i]:probe_start[i + 1]].tobytes(), fs_hz[i],
-               state_start[i + 1] - state_start[i], road.size, road[0], road[1])
-        alike.setdefault(key, []).append(i)
+        keys.append((_grid_key(times[i]), params[i, shared].tobytes(),
+                     bridges[i][:header].tobytes(), shapes[len(keys)].size,
+                     probes[probe_start[i]:probe_start[i + 1]].tobytes(), fs_hz[i],
+                     state_start[i + 1] - state_start[i], road.size, road[0], road[1]))
+    first = _first_alike(keys, [(times[i], shape) for i, shape in zip(together, shapes,
+                                                                          strict=True)])
+    alike = {}
+    for position, i in enumerate(together):
+        alike.setdefault(first[position], []).append(i)
     groups = []
+    alone = [i for i in range(len(params)) if not bonded(kernel, unilateral[i])]
     for members in alike.values():
         for g in range(0, len(members), kernel.CASES):
             group = members[g:g + kernel.CASES]
