@@ -82,10 +82,10 @@ def test_metrics_of_one_call_are_each_case_alone_bit_for_bit(four):
     packed = batch.pack(four)
     groups, alone = batch._lane_groups(kernel, packed)
     assert groups == [[0, 1, 2, 3]] and alone == []
-    together = batch.integrate(kernel, packed)
+    together = batch.integrate(kernel, packed, together=True)
     for i, crossing in enumerate(four):
-        np.testing.assert_array_equal(together[i], batch.integrate(kernel,
-                                                                   batch.pack([crossing]))[0])
+        alone = batch.integrate(kernel, batch.pack([crossing]), together=False)[0]
+        np.testing.assert_array_equal(together[i], alone)
 
 
 def test_only_cases_that_can_share_a_call_are_grouped():
@@ -96,13 +96,19 @@ def test_only_cases_that_can_share_a_call_are_grouped():
     farther = Crossing(base.replace(**{"vehicle.b1": 1.4}))  # a contact's offset
     flying = Crossing(base.replace(**{"run.contact": "unilateral"}))  # the general loop
     crossings = same[:5] + [faster, longer, farther, flying] + same[5:]
-    groups, alone = batch._lane_groups(same[0].kernel, batch.pack(crossings))
+    packed = batch.pack(crossings)
+    groups, alone = batch._lane_groups(same[0].kernel, packed)
     assert groups == [[0, 1, 2, 3], [4, 9, 10]]
     assert alone == [5, 6, 7, 8]
+    # the same grid's ends, length and middle, one time inside moved: another grid
+    times = packed[0].copy()
+    times[packed[1][1] + 100] += 1e-9
+    groups, alone = batch._lane_groups(same[0].kernel, (times,) + packed[1:])
+    assert groups == [[0, 2, 3, 4], [9, 10]] and alone == [1, 5, 6, 7, 8]
     # a group of three is padded to four lanes; each case is still its own
-    table = batch.run(crossings)
+    table = batch.run(crossings, together=True)
     for i in (4, 9, 10, 5, 8):
-        single = batch.run([crossings[i]])
+        single = batch.run([crossings[i]], together=False)
         for column, values in single.items():
             assert table[column][i] == values[0], (i, column)
 
@@ -121,7 +127,7 @@ def test_a_failing_case_of_a_group_is_found_one_by_one():
     alone = [batch.pack([c]) for c in crossings]
     alone[2] = alone[2][:11] + (tight[2 * n:3 * n].copy(),) + alone[2][12:]
     with pytest.raises(SimulationError) as grouped:
-        batch.integrate(kernel, packed)
+        batch.integrate(kernel, packed, together=True)
     with pytest.raises(SimulationError) as single:
         batch.integrate(kernel, alone[2])
     assert grouped.value.case == 2
@@ -130,3 +136,22 @@ def test_a_failing_case_of_a_group_is_found_one_by_one():
     for i in (0, 1, 3):
         np.testing.assert_array_equal(metrics[i], batch.integrate(kernel, alone[i])[0])
     assert np.isnan(metrics[2]).all()
+
+
+def test_small_calls_go_one_by_one_and_large_ones_together(monkeypatch):
+    """Below TOGETHER_MIN_CASES cases (by default) no lanes kernel is called (nor compiled:
+    a few cases do not pay for it); from it on, CASES per call; a sweep decides by its
+    study's size, so its chunks of 32 go together in a large study."""
+    kernel = Crossing(Scenario()).kernel
+    crossings = [Crossing(Scenario().replace(**{"road.seed": s})) for s in range(1, 9)]
+    calls = []
+    monkeypatch.setattr(kernel, "crossing_metrics_bonded_cases",
+                        lambda *a, f=kernel.crossing_metrics_bonded_cases: calls.append(1)
+                        or f(*a))
+    small = batch.run(crossings)
+    assert calls == []
+    monkeypatch.setattr(batch, "TOGETHER_MIN_CASES", 8)
+    large = batch.run(crossings)
+    assert len(calls) == 2
+    for column, values in small.items():
+        np.testing.assert_array_equal(values, large[column], err_msg=column)

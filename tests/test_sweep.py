@@ -287,10 +287,13 @@ def test_batch_columns_follow_the_study_metrics():
         "deflection_2_static_peak [m]", "daf_1 [-]", "daf_2 [-]"]
 
 
-def test_the_million_on_common_roads_gives_each_case_its_single_run():
+@pytest.mark.parametrize("together", [False, True])
+def test_the_million_on_common_roads_gives_each_case_its_single_run(together, monkeypatch):
     # examples/million.toml with 2 realisations (40 cases, one chunk): the 20 cases of a
     # realisation are consecutive and share its seed; through the sweep's chunk (shared,
-    # class-scaled road tables) a case's metrics are those of its own single run
+    # class-scaled road tables; one case per kernel call, or four, as the full study runs)
+    # a case's metrics are those of its own single run
+    monkeypatch.setattr(batch, "TOGETHER_MIN_CASES", 40 if together else 41)
     text = (ROOT / "examples" / "million.toml").read_text()
     s = study.parse(text.replace("road.realisations = 50000", "road.realisations = 2")
                     .replace("chunk = 250", "chunk = 40"))

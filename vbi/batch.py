@@ -315,11 +315,18 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
     return groups, sorted(alone)
 
 
-def integrate(kernel, arguments, together: bool = True) -> np.ndarray:
+#: calls of at least this many cases (or a sweep of a study of as many) take CASES cases per
+#: call of the lanes kernel where they can; smaller ones go one by one: compiling it (about
+#: 17 s, once per machine: numba caches it) is not worth a few cases
+TOGETHER_MIN_CASES = 200
+
+
+def integrate(kernel, arguments, together: bool | None = None) -> np.ndarray:
     """The kernel's crossing_metrics for each case of packed arguments (those of its
     rk4_batch, the same numbers; crossing_metrics_bonded for bonded tyres where the model
     has the fused loop; crossing_metrics_bonded_cases for up to CASES bonded cases that
-    can share a call, `_lane_groups`, unless together is False), on
+    can share a call, `_lane_groups`, if together (None: for TOGETHER_MIN_CASES or more
+    cases)), on
     numba.get_num_threads() threads, one call at a time per thread (the kernels run
     without the GIL); the metrics array, or SimulationError naming the first failed case.
     Threads rather than rk4_batch's prange: the parallel loop's first compilation links
@@ -372,6 +379,8 @@ def integrate(kernel, arguments, together: bool = True) -> np.ndarray:
         metrics[members] = out[:len(members)]
         failed[members] = -1
 
+    if together is None:
+        together = len(params) >= TOGETHER_MIN_CASES
     groups, alone = (_lane_groups(kernel, arguments) if together
                      else ([], list(range(len(params)))))
     work = [(in_one_call, g) for g in groups] + [(one, i) for i in alone]
@@ -396,8 +405,10 @@ def integrate(kernel, arguments, together: bool = True) -> np.ndarray:
     return metrics
 
 
-def run(crossings, groups=tuple(METRIC_GROUPS)) -> dict[str, np.ndarray]:
-    """{column: values} of the metric groups for each crossing (or Case), in order."""
+def run(crossings, groups=tuple(METRIC_GROUPS), together: bool | None = None
+        ) -> dict[str, np.ndarray]:
+    """{column: values} of the metric groups for each crossing (or Case), in order;
+    together: as `integrate` (None: for TOGETHER_MIN_CASES crossings or more)."""
     if not crossings:
         return {}
     if not isinstance(crossings[0], Crossing | Case):  # traffic: each case in the traffic kernel
@@ -423,7 +434,9 @@ def run(crossings, groups=tuple(METRIC_GROUPS)) -> dict[str, np.ndarray]:
     for indices in by_kernel.values():
         group = [cases[i] for i in indices]
         try:
-            values[indices] = integrate(group[0].module, pack(group))
+            values[indices] = integrate(group[0].module, pack(group),
+                                        len(cases) >= TOGETHER_MIN_CASES if together is None
+                                        else together)
         except SimulationError as e:
             e.case = indices[e.case]  # its index among `crossings`
             raise

@@ -159,7 +159,8 @@ def integrate_chunk(study, prepared):
     columns = {c: np.array([r[c] for r in rows], dtype=_dtype(study, c))
                for c in study.columns()}
     try:
-        columns.update(batch.run(crossings, study.metrics))
+        columns.update(batch.run(crossings, study.metrics,
+                                 together=study.n_cases >= batch.TOGETHER_MIN_CASES))
     except SimulationError as e:
         row = rows[getattr(e, "case", 0)]
         where = ", ".join(f"{c.split(' [')[0]} = {v!r}" for c, v in row.items())
