@@ -223,7 +223,7 @@ def main() -> int:
 
     def pipeline():
         numba.set_num_threads(min(2, cores))
-        batch.run(batch.prepare(cases, min(2, cores)))
+        batch.run(batch.prepare(cases, min(2, cores)), together=True)  # as a large study
 
     loop_cases = cases[:args.loop_cases]
     python_loop(loop_cases[:1])
