@@ -325,10 +325,10 @@ def integrate(kernel, arguments, together: bool | None = None) -> np.ndarray:
     """The kernel's crossing_metrics for each case of packed arguments (those of its
     rk4_batch, the same numbers; crossing_metrics_bonded for bonded tyres where the model
     has the fused loop; crossing_metrics_bonded_cases for up to CASES bonded cases that
-    can share a call, `_lane_groups`, if together (None: for TOGETHER_MIN_CASES or more
-    cases)), on
-    numba.get_num_threads() threads, one call at a time per thread (the kernels run
-    without the GIL); the metrics array, or SimulationError naming the first failed case.
+    can share a call, `_lane_groups`, if together; None: for TOGETHER_MIN_CASES cases or
+    more), on numba.get_num_threads() threads, one call at a time per thread (the kernels
+    run without the GIL); the metrics array, or SimulationError naming the first failed
+    case.
     Threads rather than rk4_batch's prange: the parallel loop's first compilation links
     and re-optimises every kernel it calls (15 to 30 s per model, cold), and this path
     never compiles it; nor the general loop, for bonded tyres."""
