@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f6abd8ad3e259441be3f2143efbd8bd70eaf588bc02560956fdac67604ae837d
+# vbi-generated: sha256=c3b24bf9bd03588affc3f8825b90f2a10fde59d8e3b965b0cdb6b22cc9cbdf05
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "f6abd8ad3e259441be3f2143efbd8bd70eaf588bc02560956fdac67604ae837d"
+INPUT_HASH = "c3b24bf9bd03588affc3f8825b90f2a10fde59d8e3b965b0cdb6b22cc9cbdf05"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -237,23 +237,21 @@ def contact_flags(t, params, bridge, flags):
         flags[k] = 1.0 if 0.0 < xi < L else 0.0
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def road_at(road, x):
-    """(r(x), r'(x)) by cubic Hermite interpolation of the road table; m and m/m.
-
-    Outside the table: the end values (height and slope of the first or last node)."""
-    x0 = road[0]
-    h = road[1]
-    n_points = (road.shape[0] - 2) // 2
-    # clamped to the end values outside the table; written without branches, which
-    # makes the whole RK4 step about 1.6 times faster
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _road_node(x, x0, h, n_points):
+    """(j, tau): the road table's node at or left of x and x's fraction of the step past
+    it, x clamped to the table; written without branches, which makes the whole RK4 step
+    about 1.6 times faster."""
     s = min(max((x - x0) / h, 0.0), n_points - 1.0)
     j = min(int(s), n_points - 2)
-    tau = s - j
-    r0 = road[2 + 2 * j]
-    d0 = road[3 + 2 * j] * h
-    r1 = road[4 + 2 * j]
-    d1 = road[5 + 2 * j] * h
+    return j, s - j
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _hermite(tau, r0, d0, r1, d1, h):
+    """(height, slope) of the cubic Hermite interpolant at tau in [0, 1] of a step h (m)
+    between heights r0, r1 with slopes times h d0, d1 (numbers, or Lanes of several
+    tables: the same operations)."""
     tau2 = tau * tau
     tau3 = tau2 * tau
     height = ((2.0 * tau3 - 3.0 * tau2 + 1.0) * r0 + (tau3 - 2.0 * tau2 + tau) * d0
@@ -261,6 +259,17 @@ def road_at(road, x):
     slope = ((6.0 * tau2 - 6.0 * tau) * r0 + (3.0 * tau2 - 4.0 * tau + 1.0) * d0
              + (6.0 * tau - 6.0 * tau2) * r1 + (3.0 * tau2 - 2.0 * tau) * d1) / h
     return height, slope
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def road_at(road, x):
+    """(r(x), r'(x)) by cubic Hermite interpolation of the road table; m and m/m.
+
+    Outside the table: the end values (height and slope of the first or last node)."""
+    h = road[1]
+    j, tau = _road_node(x, road[0], h, (road.shape[0] - 2) // 2)
+    return _hermite(tau, road[2 + 2 * j], road[3 + 2 * j] * h, road[4 + 2 * j],
+                    road[5 + 2 * j] * h, h)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
@@ -391,17 +400,13 @@ def curvature_at(x, bridge, ddphi):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def road_curvature_at(road, x):
     """(r(x), r'(x), r''(x)) of the road table (cubic Hermite, r'' linear in a cell)."""
-    x0 = road[0]
     h = road[1]
-    n_points = (road.shape[0] - 2) // 2
-    s = min(max((x - x0) / h, 0.0), n_points - 1.0)
-    j = min(int(s), n_points - 2)
-    tau = s - j
+    j, tau = _road_node(x, road[0], h, (road.shape[0] - 2) // 2)
     r0 = road[2 + 2 * j]
     d0 = road[3 + 2 * j] * h
     r1 = road[4 + 2 * j]
     d1 = road[5 + 2 * j] * h
-    height, slope = road_at(road, x)
+    height, slope = _hermite(tau, r0, d0, r1, d1, h)
     curvature = ((12.0 * tau - 6.0) * r0 + (6.0 * tau - 4.0) * d0 + (6.0 - 12.0 * tau) * r1
                  + (6.0 * tau - 2.0) * d1) / (h * h)
     return height, slope, curvature
@@ -938,7 +943,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     forces = numpy.empty((window + 1, 1 * 1))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics, a row per case
+    # running metrics, a column per case (static_peak: a row, as static_peaks fills it)
     peak = numpy.zeros((N_VEHICLE, 1))
     square = numpy.zeros((N_VEHICLE, 1))
     filter_state = numpy.zeros((2 * n_weighted * n_sections, 1))

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e74450edfed40e8ee730675666135af2958658735a4bc1f00428341fa6299428
+# vbi-generated: sha256=cbdd202a88ad8137993f450452efcad5eb02a7dd2902ee89d54b581a4e0e0810
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "e74450edfed40e8ee730675666135af2958658735a4bc1f00428341fa6299428"
+INPUT_HASH = "cbdd202a88ad8137993f450452efcad5eb02a7dd2902ee89d54b581a4e0e0810"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -273,23 +273,21 @@ def contact_flags(t, params, bridge, flags):
         flags[k] = 1.0 if 0.0 < xi < L else 0.0
 
 
-@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def road_at(road, x):
-    """(r(x), r'(x)) by cubic Hermite interpolation of the road table; m and m/m.
-
-    Outside the table: the end values (height and slope of the first or last node)."""
-    x0 = road[0]
-    h = road[1]
-    n_points = (road.shape[0] - 2) // 2
-    # clamped to the end values outside the table; written without branches, which
-    # makes the whole RK4 step about 1.6 times faster
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _road_node(x, x0, h, n_points):
+    """(j, tau): the road table's node at or left of x and x's fraction of the step past
+    it, x clamped to the table; written without branches, which makes the whole RK4 step
+    about 1.6 times faster."""
     s = min(max((x - x0) / h, 0.0), n_points - 1.0)
     j = min(int(s), n_points - 2)
-    tau = s - j
-    r0 = road[2 + 2 * j]
-    d0 = road[3 + 2 * j] * h
-    r1 = road[4 + 2 * j]
-    d1 = road[5 + 2 * j] * h
+    return j, s - j
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
+def _hermite(tau, r0, d0, r1, d1, h):
+    """(height, slope) of the cubic Hermite interpolant at tau in [0, 1] of a step h (m)
+    between heights r0, r1 with slopes times h d0, d1 (numbers, or Lanes of several
+    tables: the same operations)."""
     tau2 = tau * tau
     tau3 = tau2 * tau
     height = ((2.0 * tau3 - 3.0 * tau2 + 1.0) * r0 + (tau3 - 2.0 * tau2 + tau) * d0
@@ -297,6 +295,17 @@ def road_at(road, x):
     slope = ((6.0 * tau2 - 6.0 * tau) * r0 + (3.0 * tau2 - 4.0 * tau + 1.0) * d0
              + (6.0 * tau - 6.0 * tau2) * r1 + (3.0 * tau2 - 2.0 * tau) * d1) / h
     return height, slope
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def road_at(road, x):
+    """(r(x), r'(x)) by cubic Hermite interpolation of the road table; m and m/m.
+
+    Outside the table: the end values (height and slope of the first or last node)."""
+    h = road[1]
+    j, tau = _road_node(x, road[0], h, (road.shape[0] - 2) // 2)
+    return _hermite(tau, road[2 + 2 * j], road[3 + 2 * j] * h, road[4 + 2 * j],
+                    road[5 + 2 * j] * h, h)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH, inline="always")
@@ -427,17 +436,13 @@ def curvature_at(x, bridge, ddphi):
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def road_curvature_at(road, x):
     """(r(x), r'(x), r''(x)) of the road table (cubic Hermite, r'' linear in a cell)."""
-    x0 = road[0]
     h = road[1]
-    n_points = (road.shape[0] - 2) // 2
-    s = min(max((x - x0) / h, 0.0), n_points - 1.0)
-    j = min(int(s), n_points - 2)
-    tau = s - j
+    j, tau = _road_node(x, road[0], h, (road.shape[0] - 2) // 2)
     r0 = road[2 + 2 * j]
     d0 = road[3 + 2 * j] * h
     r1 = road[4 + 2 * j]
     d1 = road[5 + 2 * j] * h
-    height, slope = road_at(road, x)
+    height, slope = _hermite(tau, r0, d0, r1, d1, h)
     curvature = ((12.0 * tau - 6.0) * r0 + (6.0 * tau - 4.0) * d0 + (6.0 - 12.0 * tau) * r1
                  + (6.0 * tau - 2.0) * d1) / (h * h)
     return height, slope, curvature
@@ -1421,24 +1426,13 @@ CASES = LANES
 def _road_cases(road, x):
     """road_at of CASES road tables at one x, as Lanes: road[:, c] is case c's table, the
     tables of one length, start x0 and step h (the nodes' heights and slopes differ). The
-    same operations as road_at, lane by lane, the node and weights found once."""
-    x0 = road[0, 0]
+    same operations as road_at, lane by lane, the node found once."""
     h = road[1, 0]
-    n_points = (road.shape[0] - 2) // 2
-    s = min(max((x - x0) / h, 0.0), n_points - 1.0)
-    j = min(int(s), n_points - 2)
-    tau = s - j
-    r0 = _load2(road, 2 + 2 * j, 0)
-    d0 = _load2(road, 3 + 2 * j, 0) * h
-    r1 = _load2(road, 4 + 2 * j, 0)
-    d1 = _load2(road, 5 + 2 * j, 0) * h
-    tau2 = tau * tau
-    tau3 = tau2 * tau
-    height = ((2.0 * tau3 - 3.0 * tau2 + 1.0) * r0 + (tau3 - 2.0 * tau2 + tau) * d0
-              + (-2.0 * tau3 + 3.0 * tau2) * r1 + (tau3 - tau2) * d1)
-    slope = ((6.0 * tau2 - 6.0 * tau) * r0 + (3.0 * tau2 - 4.0 * tau + 1.0) * d0
-             + (6.0 * tau - 6.0 * tau2) * r1 + (3.0 * tau2 - 2.0 * tau) * d1) / h
-    return height, slope
+    j, tau = _road_node(x, road[0, 0], h, (road.shape[0] - 2) // 2)
+    return _hermite(tau, _load2(road, 2 + 2 * j, 0), _load2(road, 3 + 2 * j, 0) * h,
+                    _load2(road, 4 + 2 * j, 0), _load2(road, 5 + 2 * j, 0) * h, h)
+
+
 #: the parameters rk4_bonded_cases takes from its first case (the motion and the contacts'
 #: positions: equal in the cases of one call); the others are a lane each
 SHARED_PARAMETERS = ("a", "u0", "v", )
@@ -1456,9 +1450,8 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     state state0[l], road table road[:, l] (the tables of one length, start and step: the
     cases' tables side by side) and limits[l]. Histories: states[s, CASES * i + l] is
     state i of case l at time[s]; accelerations and outputs the same. Vectorised across
-    the cases:
-    one case's loop is a chain of dependent operations that leaves most of the machine's
-    vector width and pipelines idle. Returns -1, or 1 + the first step after which any
+    the cases: one case's loop is a chain of dependent operations that leaves most of the
+    machine's vector width and pipelines idle. Returns -1, or 1 + the first step after which any
     case's state left its limits (the caller integrates those cases one by one)."""
     n = state0.shape[1]
     nq = n // 2
@@ -1871,7 +1864,7 @@ def crossing_metrics(time, state0, params, bridge, probes, road, limits, unilate
     forces = numpy.empty((window + 1, 1 * 1))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics, a row per case
+    # running metrics, a column per case (static_peak: a row, as static_peaks fills it)
     peak = numpy.zeros((N_VEHICLE, 1))
     square = numpy.zeros((N_VEHICLE, 1))
     filter_state = numpy.zeros((2 * n_weighted * n_sections, 1))
@@ -1991,7 +1984,7 @@ def crossing_metrics_bonded(time, state0, params, bridge, probes, road, limits, 
     forces = numpy.empty((window + 1, 1 * 1))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics, a row per case
+    # running metrics, a column per case (static_peak: a row, as static_peaks fills it)
     peak = numpy.zeros((N_VEHICLE, 1))
     square = numpy.zeros((N_VEHICLE, 1))
     filter_state = numpy.zeros((2 * n_weighted * n_sections, 1))
@@ -2122,7 +2115,7 @@ def crossing_metrics_bonded_cases(time, state0, params, bridges, probes, road, l
     forces = numpy.empty((window + 1, CASES * 1))
     events = numpy.full((WINDOW_EVENTS, 4), numpy.nan)
     contact = numpy.ones(N_CONTACTS)
-    # running metrics, a row per case
+    # running metrics, a column per case (static_peak: a row, as static_peaks fills it)
     peak = numpy.zeros((N_VEHICLE, CASES))
     square = numpy.zeros((N_VEHICLE, CASES))
     filter_state = numpy.zeros((2 * n_weighted * n_sections, CASES))

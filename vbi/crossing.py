@@ -46,6 +46,11 @@ def _vehicle_alone_bridge(length: float) -> np.ndarray:
     return np.array([length, 0.0, 0.0, 0.0])
 
 
+def _smooth_road() -> np.ndarray:
+    """The road table of a smooth road (zero height and slope everywhere)."""
+    return road_module.road_table(road_module.smooth(), 0.0, 1.0)
+
+
 def check_steps(failed: int, time) -> None:
     """SimulationError when a kernel's rk4 returned the index of a step whose state left
     its limits or became non-finite (failed >= 0)."""
@@ -200,10 +205,14 @@ class Crossing:
     def vehicle_matrix(self) -> np.ndarray:
         """A = [[0, I], [-M^-1 K, -M^-1 C]] of the vehicle alone on a rigid road (1/s)."""
         nv = self.kernel.N_VEHICLE
-        smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
-        A, _ = self.system_matrix(0.0, bridge=_vehicle_alone_bridge(self.bridge.length),
-                                  road=smooth, n_modes=0)
-        return A[:2 * nv, :2 * nv]
+        return self._matrix_at_rest()[:2 * nv, :2 * nv]
+
+    def _matrix_at_rest(self, columns: int | None = None) -> np.ndarray:
+        """A of the vehicle alone (no modes) on a smooth road at t = 0, its first `columns`
+        columns (all if None)."""
+        A, _ = self.system_matrix(0.0, columns=columns, road=_smooth_road(), n_modes=0,
+                                  bridge=_vehicle_alone_bridge(self.bridge.length))
+        return A
 
     def vehicle_bounds(self) -> tuple[float, float, list]:
         """(lambda_max(M^-1 K_v), lambda_max(M^-1 C_v), tyres) of the vehicle for
@@ -327,7 +336,7 @@ class Crossing:
         off kernel.rhs, else off a zero-length rk4 step on the road alone (no other kernel
         function compiled for it)."""
         kernel, n = self.kernel, 2 * (self.kernel.N_VEHICLE + self.n_modes)
-        smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
+        smooth = _smooth_road()
         if self.derivative_from == "rhs":
             out = np.empty(len(kernel.OUTPUT_NAMES))
             kernel.outputs(0.0, np.zeros(n), self.params, self.bridge_array, smooth,
@@ -365,10 +374,10 @@ class Crossing:
 
     def initial_state(self) -> np.ndarray:
         """Static equilibrium on the road at t = 0: vehicle accelerations vanish with all
-        velocities zero and the bridge at rest, K q = -f(0) with K the vehicle's
-        displacement columns (`rest_stiffness`) and f(0) its accelerations at rest on this
-        road. At t = 0 no contact is on the bridge (the front one is at x = -approach <= 0),
-        so the vehicle's equations alone decide it."""
+        velocities zero and the bridge at rest, K q = -f(0) with K the displacement columns
+        (`rest_stiffness`) and f(0) the vehicle's accelerations at rest on this road. At
+        t = 0 no contact is on the bridge (the front one is at x = -approach <= 0), so the
+        vehicle's equations alone decide it."""
         nv = self.kernel.N_VEHICLE
         state = np.zeros(2 * (nv + self.n_modes))
         if nv == 0:
@@ -379,16 +388,13 @@ class Crossing:
         return state
 
     def rest_stiffness(self) -> np.ndarray:
-        """d(accelerations)/d(displacements) of the vehicle alone at t = 0 (1/s^2), read off
-        the kernel on a smooth road (the road enters f alone, never the matrix; on a rough
-        road each column would carry the rounding of r(x) subtracted again). Once per
+        """d(accelerations)/d(displacements) of the vehicle alone at t = 0 (1/s^2), read on a
+        smooth road (the road enters f alone, never the matrix; on a rough road each column
+        would carry the rounding of r(x) subtracted again), read-only. Once per
         configuration: kept, and shared by the crossings of `with_road_seed`."""
         if self._rest_stiffness is None:
             nv = self.kernel.N_VEHICLE
-            smooth = road_module.road_table(road_module.smooth(), 0.0, 1.0)
-            A, _ = self.system_matrix(0.0, columns=nv, road=smooth, n_modes=0,
-                                      bridge=_vehicle_alone_bridge(self.bridge.length))
-            self._rest_stiffness = A[nv:2 * nv, :nv]
+            self._rest_stiffness = self._matrix_at_rest(nv)[nv:2 * nv, :nv]
             self._rest_stiffness.flags.writeable = False
         return self._rest_stiffness
 
