@@ -289,7 +289,8 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
     shared = [kernel.PARAMETER_NAMES.index(p) for p in kernel.SHARED_PARAMETERS]
     times, bridges = _slices(arguments)
     header = kernel.HEADER
-    together = [i for i in range(len(params)) if bonded(kernel, unilateral[i])]
+    is_bonded = [bool(bonded(kernel, u)) for u in unilateral]
+    together = [i for i in range(len(params)) if is_bonded[i]]
     shapes = [bridges[i][header + 2 * int(bridges[i][1]):] for i in together]
     keys = []
     for i in together:
@@ -304,7 +305,7 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
     for position, i in enumerate(together):
         alike.setdefault(first[position], []).append(i)
     groups = []
-    alone = [i for i in range(len(params)) if not bonded(kernel, unilateral[i])]
+    alone = [i for i in range(len(params)) if not is_bonded[i]]
     for members in alike.values():
         for g in range(0, len(members), kernel.CASES):
             group = members[g:g + kernel.CASES]
