@@ -25,8 +25,9 @@ in crossings per second, best (and median) of interleaved repeats, all in this r
    examples/million.toml scaled down to --command-cases cases and twice that: the cost
    per case (the slope between the two sizes) over the batched kernel's on 2 threads
    (target <= 1.5), the smaller sweep on 1 core over 2 cores (CPU affinity set before
-   numba starts; target >= 1.8), the sweep process's peak RSS at both sizes (flat), and
-   the million crossings extrapolated: the fixed cost plus 1e6 times the slope (target
+   numba starts; target >= 1.8; one core runs the chunks in the sweep's own process, two
+   in two worker processes), the peak RSS at both sizes (flat) of the sweep's process
+   and of it with its workers, and the million crossings extrapolated: the fixed cost plus 1e6 times the slope (target
    < 10 min); and the same study with independent roads (a road per case) as information.
 """
 
@@ -104,7 +105,9 @@ MILLION = ROOT / "examples" / "million.toml"
 #: `vbi sweep` of a study, its CPUs set before numba is imported (it sizes its threads by
 #: the affinity, as vbi.sweep its preparing processes)
 SWEEP_ON = ("import os, sys; os.sched_setaffinity(0, {int(c) for c in sys.argv[1].split(',')}); "
-            "from vbi.cli import main; sys.exit(main(sys.argv[2:]))")
+            f"sys.path.insert(0, {str(Path(__file__).resolve().parent)!r}); import timing; "
+            "timing.sample_tree_rss(sys.argv[2]); "
+            "from vbi.cli import main; sys.exit(main(sys.argv[3:]))")
 
 
 def scaled_study(folder: Path, realisations: int, common: bool = True) -> Path:
@@ -139,8 +142,9 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
                       for k, r in sizes.items()})
 
         def command(name, cpus):
-            return [sys.executable, "-c", SWEEP_ON, cpus, "sweep", str(paths[name]), "--out",
-                    str(folder / f"{name.replace(' ', '_')}_{cpus}.parquet"), "--force",
+            stem = f"{name.replace(' ', '_')}_{cpus}"
+            return [sys.executable, "-c", SWEEP_ON, cpus, str(folder / f"{stem}.rss"), "sweep",
+                    str(paths[name]), "--out", str(folder / f"{stem}.parquet"), "--force",
                     "--quiet"]
 
         commands = {"small 2": command("small", all_cpus), "large 2": command("large", all_cpus),
@@ -149,6 +153,7 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
         if cores >= 2:
             commands["small 1"] = command("small", "0")
         t, last = timing.processes(commands, rounds=args.command_rounds, cwd=folder)
+        tree_rss = {k: int(Path(argv[4]).read_text()) for k, argv in commands.items()}
     n = {k: r * configurations for k, r in sizes.items()}
     wall = {k: t.median(k, "wall") for k in commands}
 
@@ -175,6 +180,9 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
             f"{mid:.2f} (min {low:.2f})", ">= 1.8", mid >= 1.8)
     rss = {k: last[k].max_rss / 2**20 for k in ("small 2", "large 2")}
     row("  peak RSS of the sweep process, small / large study [MiB] (flat: no growth)",
+        f"{rss['small 2']:.0f} / {rss['large 2']:.0f}")
+    rss = {k: tree_rss[k] / 2**20 for k in ("small 2", "large 2")}
+    row("  peak RSS of it and its worker processes together (sampled every 0.2 s) [MiB]",
         f"{rss['small 2']:.0f} / {rss['large 2']:.0f}")
     million = start_up + per_case * 1e6
     row("examples/million.toml (1e6 crossings, common roads), extrapolated, 2 cores [min]",

@@ -219,3 +219,43 @@ class Attribution:
             setattr(owner, name, raw)
         self._restore.clear()
         return False
+
+
+def sample_tree_rss(path: str, period_s: float = 0.2) -> None:
+    """In a process about to be timed: sample the summed resident memory of it and of every
+    process it starts, and theirs (/proc, Linux), every `period_s`, and write the peak
+    (bytes) to `path` at exit. A sweep's worker processes are children of a forkserver, so
+    the rusage that `processes` reads does not see them."""
+    import atexit
+    import threading
+
+    page = os.sysconf("SC_PAGE_SIZE")
+    peak = [0]
+
+    def tree_rss() -> int:
+        parent, rss = {}, {}
+        for stat in os.scandir("/proc"):
+            if not stat.name.isdigit():
+                continue
+            try:
+                with open(f"/proc/{stat.name}/stat") as fh:
+                    fields = fh.read().rsplit(")", 1)[1].split()
+                with open(f"/proc/{stat.name}/statm") as fh:
+                    rss[int(stat.name)] = int(fh.read().split()[1]) * page
+            except (OSError, IndexError, ValueError):
+                continue
+            parent[int(stat.name)] = int(fields[1])
+        tree, grown = {os.getpid()}, True
+        while grown:
+            more = {p for p, pp in parent.items() if pp in tree} - tree
+            tree |= more
+            grown = bool(more)
+        return sum(rss.get(p, 0) for p in tree)
+
+    def watch():
+        while True:
+            peak[0] = max(peak[0], tree_rss())
+            time.sleep(period_s)
+
+    threading.Thread(target=watch, daemon=True).start()
+    atexit.register(lambda: open(path, "w").write(str(max(peak[0], tree_rss()))))

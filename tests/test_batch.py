@@ -230,6 +230,37 @@ def test_prepare_by_configuration_equals_prepare_one_by_one():
         np.testing.assert_array_equal(one[column], other[column], err_msg=column)
 
 
+def test_templates_kept_across_calls_give_the_crossings_prepared_in_full(monkeypatch):
+    """batch.prepare's templates (a sweep's chunks): a configuration met in an earlier call
+    is not prepared again, its realisations equal those prepared in full; the
+    TEMPLATES_KEPT most recently used are kept."""
+    monkeypatch.setattr(batch, "TEMPLATES_KEPT", 2)
+    made = []
+    prepared = batch._prepared
+    monkeypatch.setattr(batch, "_prepared", lambda s: made.append(s) or prepared(s))
+    classes = ("A", "D", "E")
+    scenario = {(c, seed): SCENARIOS[0].replace(**{"road.seed": seed, "road.class": c})
+                for c in classes for seed in (1, 2, 3, 4)}
+    templates = {}
+    calls = [[("A", 1), ("A", 2), ("D", 1)], [("D", 2), ("A", 3)], [("E", 1), ("D", 3)],
+             [("A", 4)]]
+    in_full, kept = [], []
+    for call in calls:
+        made.clear()
+        crossings = batch.prepare([scenario[c] for c in call],
+                                  configurations=[c for c, _ in call], templates=templates)
+        in_full.append([(s.road.class_, s.road.seed) for s in made])
+        kept.append(list(templates))
+        for crossing, case in zip(crossings, call, strict=True):
+            full = Crossing(scenario[case])
+            _same_crossing(crossing, full)
+            np.testing.assert_array_equal(crossing.initial_state(), full.initial_state())
+            np.testing.assert_array_equal(crossing.state_limits(), full.state_limits())
+    # the second call reuses A and D; the third makes E and drops A (least recently used)
+    assert in_full == [[("A", 1), ("D", 1)], [], [("E", 1)], [("A", 4)]]
+    assert kept == [["A", "D"], ["D", "A"], ["E", "D"], ["D", "A"]]
+
+
 def test_a_bad_seed_is_refused_for_a_realisation_as_for_a_crossing():
     template = Crossing(SCENARIOS[0])
     scenario = SCENARIOS[0].replace()

@@ -575,3 +575,31 @@ def test_paper_profile_classified_as_variance_shows_twice_the_psd():
     as_paper = road.classify(0.05 * np.arange(20001), z, "paper")
     assert as_variance.G_d0 / as_paper.G_d0 == pytest.approx(2.0, rel=1e-12)
     assert as_variance.G_d0 == pytest.approx(road.CLASS_BOUNDS["C"][1], rel=0.1)
+
+
+@pytest.mark.parametrize("field, value", [("class", "D"), ("G_d", 37.5), ("N", 40)])
+def test_a_realisation_of_a_configuration_is_from_config_of_its_seed(field, value):
+    """road.realisation (a study's realisations): the surface of another seed is the one
+    from_config makes, bit for bit (the same frequencies and amplitudes, the seed's phases)."""
+    first = Scenario().replace(**{f"road.{field}": value, "road.seed": 3}).road
+    other = Scenario().replace(**{f"road.{field}": value, "road.seed": 2**53 - 5}).road
+    made = road.realisation(road.from_config(first), other)
+    full = road.from_config(other)
+    for name in ("n", "amplitude", "phase"):
+        np.testing.assert_array_equal(getattr(made, name), getattr(full, name))
+    assert not np.array_equal(made.phase, road.from_config(first).phase)
+    assert made.evenly_spaced() == full.evenly_spaced()
+
+
+def test_a_realisation_of_a_smooth_or_given_road_is_that_road(tmp_path):
+    smooth = Scenario().replace(**{"road.class": "smooth"}).road
+    surface = road.from_config(smooth)
+    assert road.realisation(surface, smooth) is surface
+    given = tmp_path / "road.csv"
+    given.write_text("n,amplitude,phase\n0.1,1e-3,0.5\n")
+    section = Scenario().replace(**{"road.harmonics_csv": str(given), "road.seed": 9}).road
+    surface = road.from_config(section)
+    assert road.realisation(surface, section) is surface
+    section.seed = -1
+    with pytest.raises(InputError, match="road.seed: -1 is not allowed"):
+        road.realisation(surface, section)

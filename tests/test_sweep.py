@@ -203,18 +203,47 @@ def test_local_dask_cluster_of_two_workers_gives_the_same_table(reference, tmp_p
     pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
 
 
-def test_cases_prepared_in_processes_give_the_same_table(reference, tmp_path, monkeypatch):
-    """A large study's chunks can be prepared by a pool of processes (sweep.preparing_
-    processes, forced here for the 48 cases): the table is the thread path's, bit for bit."""
+def test_chunks_run_in_worker_processes_give_the_same_table(reference, tmp_path,
+                                                            monkeypatch):
+    """A large study's chunks run whole in a pool of worker processes (sweep.chunk_
+    processes, forced here for the 48 cases in 16 chunks): the table is the thread path's,
+    bit for bit, whatever order the parts come back in."""
     from vbi import sweep
 
     path, table, _ = reference
     monkeypatch.setattr(sweep, "PROCESS_MIN_CASES", 1)
-    monkeypatch.setattr(sweep, "PREPARE_IN_PROCESSES", True)
     monkeypatch.setattr(sweep, "_cores", lambda: 2)
-    assert sweep.preparing_processes(study.load(path)) == 2
+    assert sweep.chunk_processes(study.load(path)) == 2
+    started = []
+    start = sweep.start_processes
+    monkeypatch.setattr(sweep, "start_processes",
+                        lambda s, n: started.append(n) or start(s, n))
     out = tmp_path / "results.parquet"
     assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
+    assert started == [2]
+    pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
+    # small studies and one core stay in this process
+    monkeypatch.setattr(sweep, "PROCESS_MIN_CASES", 49)
+    assert sweep.chunk_processes(study.load(path)) == 0
+    monkeypatch.setattr(sweep, "PROCESS_MIN_CASES", 1)
+    monkeypatch.setattr(sweep, "_cores", lambda: 1)
+    assert sweep.chunk_processes(study.load(path)) == 0
+
+
+def test_configurations_are_prepared_once_across_chunks(reference, tmp_path, monkeypatch):
+    """A sweep keeps its configurations' Crossings from chunk to chunk (batch.prepare's
+    templates): the 48 cases of 8 configurations in 16 chunks of 3 prepare 8 Crossings in
+    full (not one per chunk: 16), and the table is the reference's (each chunk preparing
+    its own), bit for bit."""
+    from vbi import batch
+
+    path, table, _ = reference
+    made = []
+    prepared = batch._prepared
+    monkeypatch.setattr(batch, "_prepared", lambda s: made.append(s) or prepared(s))
+    out = tmp_path / "results.parquet"
+    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
+    assert len(made) == 8 + 8  # the validation's 8 up front, then once per configuration
     pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
 
 

@@ -285,16 +285,21 @@ def test_resume_refuses_a_copy_of_the_study_whose_file_resolves_elsewhere(tmp_pa
     assert parts.done() == {0} and not out.exists()
 
 
+@pytest.mark.parametrize("processes", [False, True])
 def test_an_input_file_changed_during_the_run_stops_it_naming_the_file(tmp_path, capsys,
-                                                                        monkeypatch):
+                                                                        monkeypatch,
+                                                                        processes):
+    """Here, or in worker processes (each checks the file before each chunk)."""
     road = road_csv(tmp_path)
     path = write(tmp_path, "study.toml", ROAD_STUDY)
     out = tmp_path / "results.parquet"
     original = Parts.write
+    if processes:
+        in_processes(monkeypatch)
 
     def write_then_edit(self, chunk, frame):
         original(self, chunk, frame)
-        if chunk == 0:
+        if not self.done() - {chunk}:  # the first part: chunks are still to run
             road_csv(tmp_path, scale=2.0)  # another road, another file size
 
     monkeypatch.setattr(Parts, "write", write_then_edit)
@@ -302,6 +307,82 @@ def test_an_input_file_changed_during_the_run_stops_it_naming_the_file(tmp_path,
     err = one_line(capsys.readouterr().err)
     assert f"road.harmonics_csv: {road.resolve()} has changed since the sweep started" in err
     assert not out.exists()
+
+
+def in_processes(monkeypatch, processes: int = 2):
+    """Make `vbi sweep` (called in this process) run any study's chunks in worker
+    processes."""
+    monkeypatch.setattr(sweep, "PROCESS_MIN_CASES", 1)
+    monkeypatch.setattr(sweep, "_cores", lambda: processes)
+
+
+def test_a_worker_process_that_dies_is_one_line_and_keeps_the_parts(reference, tmp_path,
+                                                                     capsys, monkeypatch):
+    """A worker process killed under its chunk (here: os._exit as the chunk's work, as the
+    OOM killer would) stops the sweep with a SimulationError; the parts written are kept
+    and --resume finishes the table."""
+    path, table, _ = reference
+    out = tmp_path / "results.parquet"
+    in_processes(monkeypatch)
+    run = sweep._run_in_processes
+    monkeypatch.setattr(sweep, "_run_in_processes", lambda pool, todo, finished, ahead:
+                        run(pool, todo, finished, ahead, work=os._exit))
+    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 2
+    err = one_line(capsys.readouterr().err)
+    assert "a worker process of the sweep ended without its chunk (killed, or out of " \
+           "memory); the parts written so far are kept: continue with --resume" in err
+    assert not out.exists() and Parts(out).manifest_path.exists()
+    monkeypatch.setattr(sweep, "_run_in_processes", run)
+    assert main(["sweep", str(path), "--out", str(out), "--quiet", "--resume"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
+
+
+def children(pid: int) -> set[int]:
+    """Processes whose parent is `pid` (Linux /proc)."""
+    found = set()
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            found.add(int(stat.parent.name))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
+def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
+    """SIGKILL to a sweep running its chunks in worker processes: the processes it started
+    (forkserver, workers) end by themselves, and --resume gives the uninterrupted table."""
+    text = STUDY.replace("road.realisations = 6", "road.realisations = 30").replace(
+        "chunk = 3", "chunk = 6")  # 240 cases in 40 chunks
+    study_file = write(tmp_path, "study.toml", text)
+    out, whole = tmp_path / "results.parquet", tmp_path / "whole.parquet"
+    parts = Parts(out)
+    forced = ("import sys; from vbi import sweep; sweep.PROCESS_MIN_CASES = 1; "
+              "from vbi.cli import main; sys.exit(main(sys.argv[1:]))")
+    command = [sys.executable, "-c", forced, "sweep", str(study_file), "--out", str(out),
+               "--quiet"]
+    running = subprocess.Popen(command, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 120
+    while not parts.done() and running.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.002)
+    started = children(running.pid)
+    started |= {p for child in started for p in children(child)}
+    running.kill()
+    running.wait()
+    assert len(started) >= 2  # the forkserver and at least one worker
+    gone = time.monotonic() + 30
+    while time.monotonic() < gone and any(Path(f"/proc/{p}").exists() for p in started):
+        time.sleep(0.05)
+    alive = [p for p in started if Path(f"/proc/{p}/stat").exists()
+             and Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"]
+    assert not alive
+    assert 0 < len(parts.done()) < 40 and not out.exists()
+    assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
+    assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
+                                  check_exact=True)
 
 
 # --- 4, 5. unfinished starts and finished runs ------------------------------------------------

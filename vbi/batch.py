@@ -63,21 +63,35 @@ def weighting_sections(weightings: tuple, fs_hz: float) -> np.ndarray:
     return sections
 
 
-def prepare(scenarios, threads: int = 1, configurations=None) -> list[Crossing]:
+#: configurations' prepared Crossings a sweep keeps from chunk to chunk (`prepare`'s
+#: templates; the most recently used; a paper crossing holds about 0.3 MB)
+TEMPLATES_KEPT = 32
+
+
+def prepare(scenarios, threads: int = 1, configurations=None, templates=None
+            ) -> list[Crossing]:
     """A Crossing per scenario (validated as a single run, and sampled finely enough for
     the ISO 2631-1 weightings), built by `threads` threads (the road tables' FFTs run
     without the GIL). configurations: a key per scenario, equal for scenarios that differ
     in road.seed alone (a study's realisations): the first of each key is prepared in
-    full, the others from it with their own road (Crossing.with_road_seed)."""
+    full, the others from it with their own road (Crossing.with_road_seed). templates: a
+    dict {key: prepared Crossing} kept from call to call (a sweep's chunks): a key found
+    there is not prepared again; the TEMPLATES_KEPT most recently used are kept."""
     keys = list(range(len(scenarios)) if configurations is None else configurations)
+    templates = {} if templates is None else templates
     first = {}
     for i, key in enumerate(keys):
         first.setdefault(key, i)
-    firsts = sorted(first.values())
+    firsts = sorted(i for key, i in first.items() if key not in templates)
     out = dict(zip(firsts, _map(_prepared, [scenarios[i] for i in firsts], threads),
                    strict=True))
+    chosen = {key: templates.pop(key) if key in templates else out[i]
+              for key, i in first.items()}
+    templates.update(chosen)  # the most recently used last
+    while len(templates) > TEMPLATES_KEPT:
+        del templates[next(iter(templates))]
     rest = [i for i in range(len(scenarios)) if i not in out]
-    made = _map(lambda i: with_road_seed(out[first[keys[i]]], scenarios[i]), rest, threads)
+    made = _map(lambda i: with_road_seed(chosen[keys[i]], scenarios[i]), rest, threads)
     out.update(zip(rest, made, strict=True))
     return [out[i] for i in range(len(scenarios))]
 

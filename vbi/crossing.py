@@ -117,7 +117,7 @@ class Crossing:
             scenario = scenario.replace(**{"vehicle.model": model})
         scenario.validate()
         self.scenario = scenario
-        self._rest_stiffness = None
+        self._rest_stiffness = self._state_limits = None
         self.kernel = load(scenario.model, scenario.run.surface_velocity)
         if scenario.run.contact == "unilateral" and all(
                 i < 0 for i, _, _ in self.kernel.TYRE_PARAMETERS):
@@ -173,9 +173,10 @@ class Crossing:
         (its fields checked as by `Scenario.validate`)."""
         if self.kernel.N_VEHICLE:
             self.rest_stiffness()  # computed once, for every realisation
+        self.state_limits()  # and these
         crossing = copy.copy(self)
         crossing.scenario = scenario
-        crossing.harmonics = road_module.from_config(scenario.road)
+        crossing.harmonics = road_module.realisation(self.harmonics, scenario.road)
         crossing.road = road_module.shared_table(scenario.road, crossing.harmonics,
                                                  *self.road_span, margin=1.0)
         return crossing
@@ -263,13 +264,15 @@ class Crossing:
         """|X_m| beyond which a state is not physical: VEHICLE_DISPLACEMENT_LIMIT and
         RATE_LIMIT for the vehicle, a deflection of the bridge's length (and its rate at
         the mode's frequency, times RATE_LIMIT) for the modes."""
-        nv, n = self.kernel.N_VEHICLE, self.n_modes
-        peak_shape = np.abs(self.bridge.shapes).max(axis=0) if self.bridge.shapes.size else \
-            np.full(n, self.bridge.amplitude)
-        modal = self.bridge.length / np.maximum(peak_shape, 1e-300)
-        return np.concatenate([np.full(nv, VEHICLE_DISPLACEMENT_LIMIT), modal,
-                               np.full(nv, RATE_LIMIT),
-                               modal * np.maximum(self.bridge.omega, 1.0) * RATE_LIMIT])
+        if self._state_limits is None:  # once per configuration (`with_road_seed`)
+            nv, n = self.kernel.N_VEHICLE, self.n_modes
+            peak_shape = np.abs(self.bridge.shapes).max(axis=0) if self.bridge.shapes.size \
+                else np.full(n, self.bridge.amplitude)
+            modal = self.bridge.length / np.maximum(peak_shape, 1e-300)
+            self._state_limits = np.concatenate([
+                np.full(nv, VEHICLE_DISPLACEMENT_LIMIT), modal, np.full(nv, RATE_LIMIT),
+                modal * np.maximum(self.bridge.omega, 1.0) * RATE_LIMIT])
+        return self._state_limits.copy()
 
     def system_matrix(self, t: float, columns: int | None = None, bridge=None, road=None,
                       n_modes: int | None = None):

@@ -168,11 +168,14 @@ def check_road(road) -> None:
     if not (math.isfinite(road.waviness) and 0 < road.waviness <= WAVINESS_MAX):
         raise InputError(f"road.waviness: {road.waviness:g} is not allowed; allowed: > 0 and "
                          f"<= {WAVINESS_MAX:g} (ISO 8608: 2)")
-    seed = road.seed
+    check_seed(road.seed)
+    _check_contact_length(road.contact_length)
+
+
+def check_seed(seed) -> None:
     if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or \
             not 0 <= seed <= SEED_MAX:
         raise InputError(f"road.seed: {seed!r} is not allowed; allowed: an integer 0 to 2^64 - 1")
-    _check_contact_length(road.contact_length)
 
 
 def iso8608(G_d0: float, n_min=ISO_BAND[0], n_max=ISO_BAND[1], N=1000, waviness=2.0,
@@ -199,6 +202,12 @@ def iso8608(G_d0: float, n_min=ISO_BAND[0], n_max=ISO_BAND[1], N=1000, waviness=
                          "waviness or a larger road.n_min")
     if not 0 <= seed <= SEED_MAX:
         raise InputError(f"road.seed: {seed!r} is not allowed; allowed: an integer 0 to 2^64 - 1")
+    return _with_phases(n, A, even, seed)
+
+
+def _with_phases(n, A, even: bool, seed) -> Harmonics:
+    """Harmonics of frequencies n and amplitudes A with the phases of `seed`."""
+    N = len(n)
     phase = _random_phases(int(seed), N) if N <= PHASES_KEPT_N else _draw_phases(seed, N)
     harmonics = Harmonics(n, A, phase)
     harmonics.__dict__["_evenly_spaced"] = even  # the same n: the same answer
@@ -272,6 +281,18 @@ def from_config(road) -> Harmonics | MeasuredProfile:
         return smooth()
     return iso8608(G_d0, road.n_min, road.n_max, road.N, road.waviness, road.seed,
                    road.amplitude)
+
+
+def realisation(surface, road) -> Harmonics | MeasuredProfile:
+    """from_config(road) for a road section that differs in road.seed alone from the one
+    `surface` is from_config of (a study's realisations of one configuration): ISO 8608
+    harmonics, `surface`'s frequencies and amplitudes with the seed's phases (the same
+    arrays as from_config's); a measured profile, given harmonics or a smooth road, `surface`
+    itself (the seed is not read)."""
+    check_seed(road.seed)
+    if road.profile_csv or road.harmonics_csv or design_G_d(road) is None:
+        return surface
+    return _with_phases(surface.n, surface.amplitude, surface.evenly_spaced(), road.seed)
 
 
 def describe(road, tyre_filter=True, short=False) -> str:

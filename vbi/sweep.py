@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import itertools
 import os
 import shutil
 import sys
@@ -104,11 +105,12 @@ def _described(values: dict, error: InputError) -> InputError:
     return InputError(f"[axes] {where}: {error}" if where else str(error))
 
 
-def prepare_chunk(study, chunk: int, threads: int):
+def prepare_chunk(study, chunk: int, threads: int, templates=None):
     """(rows of axis values, batch.Cases) of one chunk's cases, each validated as a single
     run, from the fingerprinted input files (InputError naming one that changed); a Case
     holds its initial state, so all of a case's set-up is done here (in the thread that
-    prepares the next chunk while the batched kernel integrates this one)."""
+    prepares the next chunk while the batched kernel integrates this one). templates: the
+    configurations' Crossings kept from chunk to chunk (batch.prepare)."""
     from . import batch
 
     study.check_inputs()
@@ -116,7 +118,8 @@ def prepare_chunk(study, chunk: int, threads: int):
     rows, scenarios = zip(*(study.case(i) for i in cases), strict=True)
     try:
         return rows, batch.cases_of(batch.prepare(list(scenarios), threads,
-                                                  [study.configuration_of(i) for i in cases]))
+                                                  [study.configuration_of(i) for i in cases],
+                                                  templates))
     except InputError:  # name the first case that fails
         for row, scenario in zip(rows, scenarios, strict=True):
             try:
@@ -124,26 +127,6 @@ def prepare_chunk(study, chunk: int, threads: int):
             except InputError as e:
                 raise _described({c.split(" [")[0]: v for c, v in row.items()}, e) from None
         raise
-
-
-def prepare_cases(study, indices):
-    """(rows of axis values, batch.Cases) of these cases of the study: `prepare_chunk`'s
-    work for part of a chunk, in a process of its own (`_run_here`)."""
-    from . import batch
-
-    study.check_inputs()
-    rows, scenarios = zip(*(study.case(i) for i in indices), strict=True)
-    crossings, templates = [], {}
-    for i, row, scenario in zip(indices, rows, scenarios, strict=True):
-        key = study.configuration_of(i)
-        try:
-            crossing = (batch.prepare([scenario])[0] if key not in templates else
-                        batch.with_road_seed(templates[key], scenario))
-        except InputError as e:
-            raise _described({c.split(" [")[0]: v for c, v in row.items()}, e) from None
-        templates.setdefault(key, crossing)
-        crossings.append(batch.Case.of(crossing))
-    return rows, crossings
 
 
 def integrate_chunk(study, prepared):
@@ -171,14 +154,15 @@ def integrate_chunk(study, prepared):
     return pd.DataFrame(columns), used
 
 
-def run_chunk(study, chunk: int, threads: int | None = None):
+def run_chunk(study, chunk: int, threads: int | None = None, templates=None):
     """(table part, provenance) of one chunk (a Dask task): its cases' axis values and
-    metrics, on `threads` threads (default: numba's)."""
+    metrics, on `threads` threads (default: numba's); templates as prepare_chunk's."""
     import numba
 
     if threads:
         numba.set_num_threads(threads)
-    return integrate_chunk(study, prepare_chunk(study, chunk, numba.get_num_threads()))
+    return integrate_chunk(study, prepare_chunk(study, chunk, numba.get_num_threads(),
+                                                templates))
 
 
 @dataclass(frozen=True)
@@ -282,15 +266,13 @@ def part_files(study):
     return study.with_chunk(chunk)
 
 
-def in_flight(workers, processes: int = 0) -> tuple[int, int]:
-    """(chunks held in memory at once, fixed bytes): here, one integrating (its packed
-    copy too) and one prepared ahead; with `processes` preparing it, also its copy in the
-    processes and on its way back, and the processes themselves; on N local workers, one
-    chunk and its copy each."""
+def in_flight(workers) -> tuple[int, int]:
+    """(chunks held in memory at once, fixed bytes): N worker processes (local Dask
+    workers, or `workers` = chunk_processes here) hold one chunk and its packed copy each,
+    and themselves; this process alone, one chunk integrating (its packed copy too) and
+    one prepared ahead."""
     if workers:
         return 2 * workers, workers * WORKER_PROCESS_BYTES
-    if processes:
-        return 5, processes * WORKER_PROCESS_BYTES
     return 3, 0
 
 
@@ -298,7 +280,7 @@ def check_memory(study, needs: Needs, workers, requested_chunk: int) -> int:
     """Bytes the chunks in flight need; InputError naming [study] chunk if that exceeds
     the memory budget (with the largest chunk that fits)."""
     chunk = min(study.chunk, study.n_cases)
-    copies, fixed = in_flight(workers, 0 if workers else preparing_processes(study))
+    copies, fixed = in_flight(workers or chunk_processes(study))
     estimate = fixed + copies * chunk * needs.bytes_per_case
     limit, source = budget.memory_budget()
     if estimate <= limit:
@@ -352,83 +334,128 @@ def _cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
 
 
-#: a study of at least this many cases (and two chunks) is prepared by `_cores()`
-#: processes while the batched kernel integrates: preparing a case (validation, road
-#: table, checks; Python under the GIL) costs about what integrating it does, so threads
-#: would leave the second core to the kernel alone
+#: a study of at least this many cases (and two chunks) runs its chunks whole, each
+#: prepared and integrated on one thread, in `_cores()` worker processes while this one
+#: writes the parts: a case's preparation is Python under the GIL (0.3 ms of a 1.2 ms
+#: case), so one process's threads leave the second core partly idle (bench_sweep.py's
+#: whole-command lines); starting the processes costs about a second
 PROCESS_MIN_CASES = 2000
-#: whether to use them: off, since on this shared 2-core machine the pool measured slower
-#: than the thread (4000 paper cases: 79 s against 54 s wall at load 5-7; the integrating
-#: kernel slowed more than preparing gained; unexplained): bench_sweep's whole-command
-#: lines are the measure to turn it on by
-PREPARE_IN_PROCESSES = False
 
 
-def preparing_processes(study) -> int:
-    """Processes that prepare the chunks of a sweep run here: 0 (a thread) unless
-    PREPARE_IN_PROCESSES, and for a small study, a single core or traffic."""
+def chunk_processes(study) -> int:
+    """Worker processes that run a sweep's chunks here: `_cores()` for a study of at least
+    PROCESS_MIN_CASES cases and two chunks on two cores or more; 0 (this process: one
+    thread prepares the next chunk while the batched kernel integrates this one)
+    otherwise."""
     cores = _cores()
-    if not PREPARE_IN_PROCESSES or cores < 2 or study.n_cases < PROCESS_MIN_CASES \
-            or study.n_chunks < 2 or study.base.is_traffic:  # traffic runs where prepared
+    if cores < 2 or study.n_cases < PROCESS_MIN_CASES or study.n_chunks < 2:
         return 0
     return cores
 
 
-def _run_here(study, todo, finished):
-    """Chunk after chunk; the next chunk is prepared (Crossings: Python and FFTs) while the
-    batched kernel, which runs without the GIL, integrates this one: in a thread, or split
-    over `preparing_processes` processes."""
+def _run_here(study, todo, finished, pool=None):
+    """Chunk after chunk, in the worker processes of `pool` (`start_processes`) or in this
+    one; here, the next chunk is prepared (Crossings: Python and FFTs) in a thread while
+    the batched kernel, which runs without the GIL, integrates this one."""
     from concurrent.futures import ThreadPoolExecutor
 
     import numba
 
-    threads = numba.get_num_threads()
-    processes = preparing_processes(study)
-    if processes:
-        return _run_with_processes(study, todo, finished, processes)
+    if pool is not None:
+        return _run_in_processes(pool, todo, finished, 2 * chunk_processes(study))
+    threads, templates = numba.get_num_threads(), {}
     with ThreadPoolExecutor(1) as ahead:
-        coming = ahead.submit(prepare_chunk, study, todo[0], threads) if todo else None
+        coming = ahead.submit(prepare_chunk, study, todo[0], threads, templates) \
+            if todo else None
         for k, chunk in enumerate(todo):
             prepared = coming.result()
             if k + 1 < len(todo):
-                coming = ahead.submit(prepare_chunk, study, todo[k + 1], threads)
+                coming = ahead.submit(prepare_chunk, study, todo[k + 1], threads, templates)
             frame, used = integrate_chunk(study, prepared)
             finished(chunk, frame, used)
 
 
-def _run_with_processes(study, todo, finished, processes: int):
-    """`_run_here` with each chunk's cases split in `processes` consecutive parts, each
-    prepared (`prepare_cases`) in a process of a pool started for the sweep (forkserver:
-    no fork of this process's numba threads), while this one integrates the chunk before."""
+_STUDY = None  # a worker process's study (`_adopt`)
+_TEMPLATES: dict = {}  # and its configurations' prepared Crossings
+
+
+def _adopt(study) -> None:
+    """A worker process's start: keep the study (sent once, not with every chunk), load
+    its kernel modules, and leave Ctrl-C to the sweep's own process, which keeps the parts
+    written so far."""
     import multiprocessing
     import signal
+    import threading
+
+    global _STUDY
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _STUDY = study
+    parent = multiprocessing.parent_process()
+    if parent is not None:  # end with the sweep, even if it was killed (SIGKILL, OOM)
+        threading.Thread(target=_end_with, args=(parent.sentinel,), daemon=True).start()
+    from . import batch  # noqa: F401  (the numerical stack, while the sweep validates)
+
+    study_kernels(study)
+
+
+def _end_with(sentinel) -> None:
+    """Wait for the sweep's process to end (its sentinel readable), then end this one: a
+    worker blocked on the pool's queue would otherwise wait for ever."""
+    from multiprocessing.connection import wait
+
+    wait([sentinel])
+    os._exit(1)
+
+
+def _chunk_in_process(chunk: int):
+    """run_chunk on one thread in a worker process: (chunk, table part, provenance)."""
+    return (chunk, *run_chunk(_STUDY, chunk, 1, _TEMPLATES))
+
+
+def start_processes(study, processes: int):
+    """A pool of `processes` worker processes for the study's chunks (forkserver: no fork
+    of this process's threads), started before the sweep validates the study so that their
+    start (imports, kernel modules) runs beside it."""
+    import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
     method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() \
         else "spawn"
-    # Ctrl-C is this process's to handle (the parts so far are kept): the pool ignores it
     pool = ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context(method),
-                               initializer=signal.signal, initargs=(signal.SIGINT,
-                                                                    signal.SIG_IGN))
+                               initializer=_adopt, initargs=(study,))
+    for _ in range(processes):  # start them now (the pool starts them at a first task)
+        pool.submit(int)
+    return pool
 
-    def submit(chunk):
-        cases = list(study.chunk_cases(chunk))
-        size = -(-len(cases) // processes)
-        return [pool.submit(prepare_cases, study, cases[i:i + size])
-                for i in range(0, len(cases), size)]
+
+def _run_in_processes(pool, todo, finished, ahead: int, work=_chunk_in_process):
+    """`todo`'s chunks, each whole (`work`: prepared, integrated, its table part made) in
+    a worker process of `pool`, `ahead` submitted at a time (two per process: each has the
+    next at hand); `finished` writes each part here as it comes. The first failing
+    chunk's error stops the sweep (the parts written are kept); a worker that dies
+    (killed, out of memory) is a SimulationError."""
+    from concurrent.futures import FIRST_COMPLETED, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    coming = iter(todo)
+    running = set()
+
+    def submit(n):
+        for chunk in itertools.islice(coming, n):
+            running.add(pool.submit(work, chunk))
 
     try:
-        coming = submit(todo[0]) if todo else []
-        for k, chunk in enumerate(todo):
-            parts = [f.result() for f in coming]
-            if k + 1 < len(todo):
-                coming = submit(todo[k + 1])
-            rows = [r for part_rows, _ in parts for r in part_rows]
-            cases = [c for _, part_cases in parts for c in part_cases]
-            frame, used = integrate_chunk(study, (rows, cases))
-            finished(chunk, frame, used)
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+        submit(ahead)
+        while running:
+            done, _ = wait(running, return_when=FIRST_COMPLETED)
+            running.difference_update(done)
+            for future in done:
+                finished(*future.result())
+            submit(len(done))
+    except BrokenProcessPool:
+        raise SimulationError("a worker process of the sweep ended without its chunk "
+                              "(killed, or out of memory); the parts written so far are "
+                              "kept: continue with --resume") from None
 
 
 # --- the command ----------------------------------------------------------------------
@@ -559,6 +586,18 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
         return 0
     fresh = _start(args, study, out, parts, meta)
     cores_used = workers or _cores()
+    processes = 0 if workers or args.scheduler else chunk_processes(study)
+    pool = start_processes(study, processes) if processes else None
+    try:
+        return _run_started(args, study, out, parts, meta, fresh, workers, cores_used,
+                            requested_chunk, started, pool)
+    finally:
+        if pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _run_started(args, study, out, parts, meta, fresh, workers, cores_used,
+                 requested_chunk, started, pool) -> int:
     if fresh:
         needs = validate(study, _cores())
     else:  # validated when it began: what a case needs, from its corners and a sample
@@ -584,7 +623,7 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
         else:
             todo = parts.audit(study)
         _execute(args, study, parts, meta, todo, client, workers,
-                 max(STALL_MIN_S, 20 * chunk_s))
+                 max(STALL_MIN_S, 20 * chunk_s), pool)
     except KeyboardInterrupt:
         sys.stderr.write(f"vbi: interrupted; {len(parts.recorded())} of {study.n_chunks} "
                          f"chunks are in {parts.folder}: continue with --resume\n")
@@ -602,7 +641,7 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
     return 0
 
 
-def _execute(args, study, parts, meta, todo, client, workers, stall_s) -> None:
+def _execute(args, study, parts, meta, todo, client, workers, stall_s, pool) -> None:
     """Run the chunks `todo` here or on the cluster, writing each part as it finishes."""
     from tqdm import tqdm
 
@@ -623,7 +662,7 @@ def _execute(args, study, parts, meta, todo, client, workers, stall_s) -> None:
 
     try:
         if client is None:
-            _run_here(study, todo, record)
+            _run_here(study, todo, record, pool)
         else:
             from .sweep_cluster import run_chunks
 
