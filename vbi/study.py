@@ -34,6 +34,7 @@ most 100 000 values; the grid's size is checked before any axis is expanded.
 from __future__ import annotations
 
 import difflib
+import functools
 import hashlib
 import math
 import os
@@ -178,10 +179,7 @@ class Study:
 
     def road_seed(self, case: int, realisation: int) -> int:
         """Road seed of a case: SeedSequence(base road.seed, spawn_key=(index,)), 53 bits."""
-        key = realisation if self.common_roads else case
-        sequence = np.random.SeedSequence(self.base.road.seed, spawn_key=(key,))
-        # 53 bits: exact as a float, so `--set road.seed=...` reads it back unchanged
-        return int(sequence.generate_state(1, np.uint64)[0] >> np.uint64(11))
+        return _spawned_seed(self.base.road.seed, realisation if self.common_roads else case)
 
     def case(self, i: int) -> tuple[dict, Scenario]:
         """({column: value} of the axes, scenario) of case i (row-major grid index)."""
@@ -230,6 +228,15 @@ class Study:
         index = np.unravel_index(k, self.configuration_shape) if axes else ()
         values = {a.name: a.values[int(i)] for a, i in zip(axes, index, strict=True)}
         return values, self.base.replace(**values)
+
+
+@functools.lru_cache(maxsize=256)
+def _spawned_seed(entropy: int, key: int) -> int:
+    """SeedSequence(entropy, spawn_key=(key,))'s first 53 bits (kept: on common roads a
+    realisation's cases, next to each other, share it)."""
+    sequence = np.random.SeedSequence(entropy, spawn_key=(key,))
+    # 53 bits: exact as a float, so `--set road.seed=...` reads it back unchanged
+    return int(sequence.generate_state(1, np.uint64)[0] >> np.uint64(11))
 
 
 def known_parameters(base: Scenario | None = None) -> list[str]:
