@@ -419,10 +419,15 @@ def start_processes(study, processes: int):
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
-    method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() \
-        else "spawn"
-    pool = ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context(method),
-                               initializer=_adopt, initargs=(study,))
+    if "forkserver" in multiprocessing.get_all_start_methods():
+        context = multiprocessing.get_context("forkserver")
+        # the server imports vbi.sweep, not the caller's __main__; each worker imports that
+        # as multiprocessing does: a script calling vbi.cli.main needs a __name__ guard
+        context.set_forkserver_preload(["vbi.sweep"])
+    else:
+        context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(processes, mp_context=context, initializer=_adopt,
+                               initargs=(study,))
     for _ in range(processes):  # start them now (the pool starts them at a first task)
         pool.submit(int)
     return pool
