@@ -24,11 +24,13 @@ in crossings per second, best (and median) of interleaved repeats, all in this r
 5. `vbi sweep` as a whole command (fresh processes, wall time, interleaved rounds) on
    examples/million.toml scaled down to --command-cases cases and twice that: the cost
    per case (the slope between the two sizes) over the batched kernel's on 2 threads
-   (target <= 1.5), the smaller sweep on 1 core over 2 cores (CPU affinity set before
-   numba starts; target >= 1.8; one core runs the chunks in the sweep's own process, two
-   in two worker processes), the peak RSS at both sizes (flat) of the sweep's process
-   and of it with its workers, and the million crossings extrapolated: the fixed cost plus 1e6 times the slope (target
-   < 10 min); and the same study with independent roads (a road per case) as information.
+   (target <= 1.5); 1 core over 2 cores (CPU affinity set before numba starts; one core
+   runs the chunks in the sweep's own process, two in two worker processes) for the
+   smaller sweep and for the million extrapolated from both sizes on each (target >=
+   1.8); the peak RSS at both sizes (flat) of the sweep's process and of it with its
+   workers; the million crossings extrapolated, the fixed cost plus 1e6 times the slope
+   (target < 10 min); and the same study with independent roads (a road per case) as
+   information.
 """
 
 from __future__ import annotations
@@ -152,15 +154,18 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
                     "independent large 2": command("independent large", all_cpus)}
         if cores >= 2:
             commands["small 1"] = command("small", "0")
+            commands["large 1"] = command("large", "0")
         t, last = timing.processes(commands, rounds=args.command_rounds, cwd=folder)
         tree_rss = {k: int(Path(argv[4]).read_text()) for k, argv in commands.items()}
     n = {k: r * configurations for k, r in sizes.items()}
     wall = {k: t.median(k, "wall") for k in commands}
 
-    def cost(prefix=""):
-        """(s per case: the slope between the two sizes, s fixed) of the sweeps `prefix`."""
-        slope = (wall[f"{prefix}large 2"] - wall[f"{prefix}small 2"]) / (n["large"] - n["small"])
-        return slope, wall[f"{prefix}small 2"] - slope * n["small"]
+    def cost(prefix="", cores_used=2):
+        """(s per case: the slope between the two sizes, s fixed) of the sweeps `prefix` on
+        `cores_used` cores."""
+        small, large = wall[f"{prefix}small {cores_used}"], wall[f"{prefix}large {cores_used}"]
+        slope = (large - small) / (n["large"] - n["small"])
+        return slope, small - slope * n["small"]
 
     per_case, start_up = cost()
     row(f"vbi sweep, whole command, {n['small']} / {n['large']} cases, 2 cores: wall [s]",
@@ -187,6 +192,11 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
     million = start_up + per_case * 1e6
     row("examples/million.toml (1e6 crossings, common roads), extrapolated, 2 cores [min]",
         f"{million / 60:.1f}", "< 10", million < 600)
+    if cores >= 2:
+        slope, fixed = cost(cores_used=1)
+        one_core = fixed + slope * 1e6
+        row("  extrapolated on 1 core [min]; 1 core / 2 cores, whole command of the million",
+            f"{one_core / 60:.1f}; {one_core / million:.2f}", ">= 1.8", one_core / million >= 1.8)
     per_case, start_up = cost("independent ")
     row("  the same with independent roads (common_roads = false): per case [ms]; 1e6 [min]",
         f"{per_case * 1e3:.2f}; {(start_up + per_case * 1e6) / 60:.1f}")

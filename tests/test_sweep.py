@@ -17,6 +17,7 @@ import pytest
 from vbi import __version__, batch, road, study
 from vbi.cli import main
 from vbi.crossing import Crossing
+from vbi.errors import InputError
 from vbi.generated import half_car
 from vbi.sweep import Parts, provenance, run_chunk, validate
 
@@ -72,6 +73,26 @@ def test_grid_is_the_row_major_product_with_seeds_spawned_by_case_index():
     seeds = {common.case(i)[1].road.seed for i in range(0, 48, 6)}  # realisation 0 everywhere
     assert len(seeds) == 1
     assert len({s.case(i)[1].road.seed for i in range(48)}) == 48
+
+
+def test_a_cases_scenario_is_the_base_with_its_axis_values_and_seed(monkeypatch):
+    """Study.case keeps its configurations' scenarios (SCENARIOS_KEPT, the most recently
+    used) and gives each realisation its own copy with its seed: equal to the base with
+    every override applied (the definition), in any order of the cases."""
+    monkeypatch.setattr(study, "SCENARIOS_KEPT", 2)
+    s = study.parse(STUDY)
+    for i in [*range(48), 47, 0, 13, 13, 30, 2]:
+        _, scenario = s.case(i)
+        *index, realisation = np.unravel_index(i, s.shape)
+        overrides = {a.name: a.values[k] for a, k in zip(s.axes, index, strict=True)}
+        overrides["road.seed"] = s.road_seed(i, int(realisation))
+        assert scenario == s.base.replace(**overrides)
+        assert len(s._scenarios) <= 2
+    first, again = s.case(5)[1], s.case(5)[1]
+    first.road.seed = 1  # a copy per call: changing one changes no other
+    assert again.road.seed == s.road_seed(5, 5) != 1
+    with pytest.raises(InputError, match="road.seed: -1 is not allowed"):
+        s.base.with_road_seed(-1)
 
 
 def test_table_rows_equal_single_runs_with_units_and_provenance(reference):

@@ -32,7 +32,7 @@ def available_models() -> tuple[str, ...]:
 
     names = [m.name for m in pkgutil.iter_modules(generated.__path__)
              if not m.name.startswith("_") and not m.name.endswith(PARTIAL)]
-    return tuple(sorted(n for n in names if hasattr(model_module(n), "MODEL")))
+    return tuple(sorted(n for n in names if _is_model(n)))
 
 
 @functools.cache
@@ -41,10 +41,23 @@ def model_module(model: str) -> ModuleType:
     return importlib.import_module(f"vbi.generated.{model}")
 
 
+def _is_model(name) -> bool:
+    """Whether `name` is one of available_models()."""
+    if not (isinstance(name, str) and name.isidentifier() and not name.startswith("_")
+            and not name.endswith(PARTIAL)):
+        return False
+    try:
+        return hasattr(model_module(name), "MODEL")
+    except ModuleNotFoundError as e:
+        if e.name != f"vbi.generated.{name}":  # the module exists and lacks an import
+            raise
+        return False
+
+
 def load(model: str = DEFAULT_MODEL, surface_velocity: str = "total") -> ModuleType:
     """The generated module of a model; `partial` selects the App. A.5 reading (the same
     module when the reading does not change the model's equations)."""
-    if model not in available_models():
+    if not _is_model(model):  # without importing every other model (a sweep's workers)
         raise ValueError(f"model: {model!r} is not one of {', '.join(available_models())}")
     if surface_velocity == "partial":
         try:

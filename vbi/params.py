@@ -392,14 +392,27 @@ class Scenario:
             out[TRAFFIC] = dict(self.traffic._values)
         return out
 
-    def replace(self, **overrides) -> Scenario:
-        """A copy with `section.key=value` overrides given as {"bridge.EI": 4e9}; a
-        `vehicle.model` override is applied first (its parameters start at its defaults)."""
+    def _copy(self) -> Scenario:
         out = Scenario.__new__(Scenario)
         for section in SECTIONS:
             setattr(out, section, Section(section, getattr(self, section)._values))
         out.vehicles = [Section(v._name, v._values) for v in self.vehicles]
         out.traffic = Section(TRAFFIC, self.traffic._values)
+        return out
+
+    def with_road_seed(self, seed: int) -> Scenario:
+        """`replace(**{"road.seed": seed})` for an integer seed (a study's realisations)."""
+        from .road import check_seed
+
+        check_seed(seed)
+        out = self._copy()
+        out.road.seed = seed
+        return out
+
+    def replace(self, **overrides) -> Scenario:
+        """A copy with `section.key=value` overrides given as {"bridge.EI": 4e9}; a
+        `vehicle.model` override is applied first (its parameters start at its defaults)."""
+        out = self._copy()
         model = overrides.pop("vehicle.model", None)
         if model is not None:
             set_field(out, "vehicle.model", model)

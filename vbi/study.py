@@ -40,7 +40,7 @@ import math
 import os
 import re
 import tomllib
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -135,6 +135,8 @@ class Study:
     chunk: int
     common_roads: bool
     inputs: tuple[Input, ...] = ()  # every file the cases read (resolved path, sha256)
+    #: the scenarios of the configurations met last (`case`), at most SCENARIOS_KEPT
+    _scenarios: dict = field(default_factory=dict, compare=False, repr=False)
 
     def check_inputs(self) -> None:
         """InputError naming the first input file whose content is not the fingerprinted
@@ -193,11 +195,18 @@ class Study:
             row[axis.column] = params.toml_value(value) if isinstance(value, list | dict) \
                 else value
             overrides[axis.name] = value
-        if self.realisations:
-            seed = self.road_seed(i, realisation)
-            row[f"{REALISATION} [-]"], row[f"{SEED} [-]"] = realisation, seed
-            overrides[SEED] = seed
-        return {c: row[c] for c in self.columns()}, self.base.replace(**overrides)
+        if not self.realisations:
+            return {c: row[c] for c in self.columns()}, self.base.replace(**overrides)
+        seed = self.road_seed(i, realisation)
+        row[f"{REALISATION} [-]"], row[f"{SEED} [-]"] = realisation, seed
+        # a configuration's realisations: its scenario (kept) with the case's seed
+        key = tuple(position)
+        scenario = self._scenarios.pop(key) if key in self._scenarios else \
+            self.base.replace(**overrides)
+        self._scenarios[key] = scenario  # the most recently used last
+        while len(self._scenarios) > SCENARIOS_KEPT:
+            del self._scenarios[next(iter(self._scenarios))]
+        return {c: row[c] for c in self.columns()}, scenario.with_road_seed(seed)
 
     def configuration_of(self, i: int) -> tuple[int, ...]:
         """The indices of case i along the axes other than the road's phases (seed,
@@ -228,6 +237,10 @@ class Study:
         index = np.unravel_index(k, self.configuration_shape) if axes else ()
         values = {a.name: a.values[int(i)] for a, i in zip(axes, index, strict=True)}
         return values, self.base.replace(**values)
+
+
+#: configurations' scenarios a Study keeps for its cases (`Study.case`)
+SCENARIOS_KEPT = 64
 
 
 @functools.lru_cache(maxsize=256)

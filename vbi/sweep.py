@@ -3,18 +3,22 @@
 The study (vbi.study) is cut into chunks of `[study] chunk` consecutive cases; a chunk
 is one call of the batched kernel (vbi.batch), here or as one task on a Dask cluster
 (`--workers N`: a secured local cluster; `--scheduler tcp://HOST:PORT` or `tls://...`
-with `--security FILE`: see vbi.sweep_cluster). One sweep at a time writes an output
-(an OS lock on `<out>.lock`). Each finished chunk is written at once, atomically, as a
-Parquet part file in `<out>.parts/` and recorded (sha256, rows) in a manifest naming the
-study file's sha256, every input file's path and sha256, the package version, the sha256
-of the vbi sources and the generated kernels' hashes (vbi.sweep_parts). A sweep killed at
-any moment loses at most the chunks in flight; `--resume` verifies the parts, recomputes
-any that is damaged, and runs the missing chunks of the same study with the same inputs
-and code; it reports a finished run as complete. The final table (a row per case: every
-axis value, then the metrics, column names with units) is assembled from the verified
-parts and renamed into place, with a sidecar `<out>.json` (and Parquet metadata "vbi")
-holding the study file, the inputs, the version and the hashes. Results depend on the case
-alone (seeds by case index), never on chunking, order or the number of workers.
+with `--security FILE`: see vbi.sweep_cluster). Here, a study of PROCESS_MIN_CASES cases
+or more runs each chunk whole in one of a worker process per core (forkserver; like any
+multiprocessing code, a script that calls vbi.cli.main needs an
+`if __name__ == "__main__":` guard), and this process writes the parts. One sweep at a
+time writes an output (an OS lock on `<out>.lock`). Each finished chunk is written at
+once, atomically, as a Parquet part file in `<out>.parts/` and recorded (sha256, rows)
+in a manifest naming the study file's sha256, every input file's path and sha256, the
+package version, the sha256 of the vbi sources and the generated kernels' hashes
+(vbi.sweep_parts). A sweep killed at any moment loses at most the chunks in flight;
+`--resume` verifies the parts, recomputes any that is damaged, and runs the missing
+chunks of the same study with the same inputs and code; it reports a finished run as
+complete. The final table (a row per case: every axis value, then the metrics, column
+names with units) is assembled from the verified parts and renamed into place, with a
+sidecar `<out>.json` (and Parquet metadata "vbi") holding the study file, the inputs,
+the version and the hashes. Results depend on the case alone (seeds by case index),
+never on chunking, order or the number of workers.
 
 Before any work the sweep checks its budgets (vbi.budget): at most `--max-cases` cases
 (checked before the grid is expanded), at most MAX_PARTS part files (a larger chunk is
