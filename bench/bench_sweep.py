@@ -208,9 +208,9 @@ def main() -> int:
     parser.add_argument("--repeats", type=int, default=9)
     parser.add_argument("--loop-cases", type=int, default=16)
     parser.add_argument("--ivp-cases", type=int, default=3)
-    parser.add_argument("--command-cases", type=int, default=2000,
+    parser.add_argument("--command-cases", type=int, default=4000,
                         help="cases of the smaller whole-command sweep (the larger: twice)")
-    parser.add_argument("--command-rounds", type=int, default=2)
+    parser.add_argument("--command-rounds", type=int, default=3)
     args = parser.parse_args()
     cores = len(os.sched_getaffinity(0))
     load = os.getloadavg()
