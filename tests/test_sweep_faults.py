@@ -354,8 +354,9 @@ def children(pid: int) -> set[int]:
 def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
     """SIGKILL to a sweep running its chunks in worker processes: the processes it started
     (forkserver, workers) end by themselves, and --resume gives the uninterrupted table."""
-    text = STUDY.replace("road.realisations = 6", "road.realisations = 30").replace(
-        "chunk = 3", "chunk = 6")  # 240 cases in 40 chunks
+    # 192 cases in 32 chunks (below TOGETHER_MIN_CASES: no lanes kernel to compile)
+    text = STUDY.replace("road.realisations = 6", "road.realisations = 24").replace(
+        "chunk = 3", "chunk = 6")
     study_file = write(tmp_path, "study.toml", text)
     out, whole = tmp_path / "results.parquet", tmp_path / "whole.parquet"
     parts = Parts(out)
@@ -378,7 +379,7 @@ def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
     alive = [p for p in started if Path(f"/proc/{p}/stat").exists()
              and Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"]
     assert not alive
-    assert 0 < len(parts.done()) < 40 and not out.exists()
+    assert 0 < len(parts.done()) < 32 and not out.exists()
     assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
     assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
     pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
