@@ -461,6 +461,7 @@ def _run_in_processes(pool, todo, finished, ahead: int, work=_chunk_in_process):
             for future in done:
                 finished(*future.result())
             submit(len(done))
+        pool.shutdown(wait=True)  # their memory back before the table is assembled
     except BrokenProcessPool:
         raise SimulationError("a worker process of the sweep ended without its chunk "
                               "(killed, or out of memory); the parts written so far are "
