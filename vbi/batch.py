@@ -439,6 +439,8 @@ def run(crossings, groups=tuple(METRIC_GROUPS), together: bool | None = None
                 raise
         return {c: np.array([row[c] for row in rows]) for c in rows[0]}
     cases = cases_of(crossings)
+    if together is None:  # the whole call's size decides, not each kernel's share
+        together = len(cases) >= TOGETHER_MIN_CASES
     by_kernel = {}
     for i, c in enumerate(cases):
         by_kernel.setdefault(c.kernel, []).append(i)
@@ -449,9 +451,7 @@ def run(crossings, groups=tuple(METRIC_GROUPS), together: bool | None = None
     for indices in by_kernel.values():
         group = [cases[i] for i in indices]
         try:
-            values[indices] = integrate(group[0].module, pack(group),
-                                        len(cases) >= TOGETHER_MIN_CASES if together is None
-                                        else together)
+            values[indices] = integrate(group[0].module, pack(group), together)
         except SimulationError as e:
             e.case = indices[e.case]  # its index among `crossings`
             raise

@@ -33,6 +33,7 @@ when a sweep runs, so `vbi --help` and `vbi simulate` stay quick.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import itertools
 import os
@@ -597,58 +598,52 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
     fresh = _start(args, study, out, parts, meta)
     cores_used = workers or _cores()
     processes = 0 if workers or args.scheduler else chunk_processes(study)
-    pool = start_processes(study, processes) if processes else None
-    try:
-        return _run_started(args, study, out, parts, meta, fresh, workers, cores_used,
-                            requested_chunk, started, pool)
-    finally:
-        if pool is not None:
-            pool.shutdown(wait=True, cancel_futures=True)
-
-
-def _run_started(args, study, out, parts, meta, fresh, workers, cores_used,
-                 requested_chunk, started, pool) -> int:
-    if fresh:
-        needs = validate(study, _cores())
-    else:  # validated when it began: what a case needs, from its corners and a sample
-        needs = validate(study, 1, limit=16)
-    memory = None if args.scheduler else check_memory(study, needs, workers, requested_chunk)
-    chunk_s = min(study.chunk, study.n_cases) * needs.steps_per_case * step_seconds(study)
-    client = cluster = None
-    if args.scheduler is not None:
-        from .sweep_cluster import connect
-
-        client = connect(args.scheduler, args.security)
-        cores_used = sum(client.nthreads().values())
-    elif workers:
-        from .sweep_cluster import local_cluster
-
-        client, cluster = local_cluster(workers)
-    if not args.quiet:
-        note(describe_plan(study, needs, memory, cores_used, resumed=not fresh))
-    try:
+    with contextlib.ExitStack() as cleanup:
+        pool = None
+        if processes:  # started now: their start runs beside the validation
+            pool = start_processes(study, processes)
+            cleanup.callback(pool.shutdown, wait=True, cancel_futures=True)
         if fresh:
-            parts.start(meta)
-            todo = list(range(study.n_chunks))
-        else:
-            todo = parts.audit(study)
-        _execute(args, study, parts, meta, todo, client, workers,
-                 max(STALL_MIN_S, 20 * chunk_s), pool)
-    except KeyboardInterrupt:
-        sys.stderr.write(f"vbi: interrupted; {len(parts.recorded())} of {study.n_chunks} "
-                         f"chunks are in {parts.folder}: continue with --resume\n")
-        return 130
-    finally:
-        if client is not None:
-            from .sweep_cluster import close
+            needs = validate(study, _cores())
+        else:  # validated when it began: what a case needs, from its corners and a sample
+            needs = validate(study, 1, limit=16)
+        memory = None if args.scheduler else check_memory(study, needs, workers, requested_chunk)
+        chunk_s = min(study.chunk, study.n_cases) * needs.steps_per_case * step_seconds(study)
+        client = cluster = None
+        if args.scheduler is not None:
+            from .sweep_cluster import connect
 
-            close(client, cluster)
-    rows = parts.assemble(study, out, meta)
-    if not args.quiet:
-        elapsed = time.perf_counter() - started
-        print(f"wrote {out} ({rows} cases, {len(todo)} of {study.n_chunks} chunks run now, "
-              f"{elapsed:.1f} s) and {out}.json")
-    return 0
+            client = connect(args.scheduler, args.security)
+            cores_used = sum(client.nthreads().values())
+        elif workers:
+            from .sweep_cluster import local_cluster
+
+            client, cluster = local_cluster(workers)
+        if not args.quiet:
+            note(describe_plan(study, needs, memory, cores_used, resumed=not fresh))
+        try:
+            if fresh:
+                parts.start(meta)
+                todo = list(range(study.n_chunks))
+            else:
+                todo = parts.audit(study)
+            _execute(args, study, parts, meta, todo, client, workers,
+                     max(STALL_MIN_S, 20 * chunk_s), pool)
+        except KeyboardInterrupt:
+            sys.stderr.write(f"vbi: interrupted; {len(parts.recorded())} of {study.n_chunks} "
+                             f"chunks are in {parts.folder}: continue with --resume\n")
+            return 130
+        finally:
+            if client is not None:
+                from .sweep_cluster import close
+
+                close(client, cluster)
+        rows = parts.assemble(study, out, meta)
+        if not args.quiet:
+            elapsed = time.perf_counter() - started
+            print(f"wrote {out} ({rows} cases, {len(todo)} of {study.n_chunks} chunks run now, "
+                  f"{elapsed:.1f} s) and {out}.json")
+        return 0
 
 
 def _execute(args, study, parts, meta, todo, client, workers, stall_s, pool) -> None:
