@@ -185,6 +185,7 @@ def partial_run(folder, text=STUDY):
     parts = Parts(out)
     parts.start(provenance(s))
     parts.write(0, run_chunk(s, 0, threads=1)[0])
+    parts.flush()
     return study_file, out, parts
 
 
@@ -350,7 +351,7 @@ def test_the_million_on_common_roads_gives_each_case_its_single_run(together, mo
     assert s.n_cases == 40 and s.common_roads
     assert len({s.case(i)[1].road.seed for i in range(20)}) == 1
     assert s.case(19)[1].road.seed != s.case(20)[1].road.seed
-    frame, _ = run_chunk(s, 0, threads=2)
+    frame = pd.DataFrame(run_chunk(s, 0, threads=2)[0])
     for i in (1, 4, 23):  # class B and E after class A of realisation 0; realisation 1
         _, scenario = s.case(i)
         road.clear_kept_tables()  # the single run makes its own table

@@ -81,6 +81,7 @@ def partial_run(folder, text=STUDY, chunks=(0, 1, 2, 3)):
     parts.start(provenance(s))
     for c in chunks:
         parts.write(c, run_chunk(s, c, threads=1)[0])
+    parts.flush()  # recorded, as a sweep that stops records them
     return study_file, out, parts
 
 
@@ -185,10 +186,11 @@ def test_a_part_altered_before_assembly_is_refused_and_resume_recomputes_it(
     out = tmp_path / "results.parquet"
     original = Parts.write
 
-    def write_then_alter(self, chunk, frame):
-        original(self, chunk, frame)
+    def write_then_alter(self, chunk, part):
+        rows = original(self, chunk, part)
         if chunk == 5:
             damage(self.path(chunk), "a_w x10")
+        return rows
 
     monkeypatch.setattr(Parts, "write", write_then_alter)
     assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 2
@@ -210,6 +212,52 @@ def test_manifest_records_each_parts_sha256_rows_and_the_shared_schema(tmp_path)
     schema = dict(map(tuple, manifest["schema"]))
     assert schema["case [-]"] == "int64" and schema["road.seed [-]"] == "uint64"
     assert schema[A_W] == "double" and schema["lift_off [-]"] == "bool"
+
+
+def test_the_manifest_is_rewritten_at_most_every_second_and_once_more_when_a_run_stops(
+        reference, tmp_path, monkeypatch):
+    """Rewriting it after every part was O(parts^2). Parts written within MANIFEST_SAVE_S
+    of the last rewrite are recorded in memory only until the next rewrite or the flush;
+    a run that stops on an error records every part it wrote (the flush in a finally)."""
+    from vbi import sweep_parts
+
+    clock = [100.0]
+    monkeypatch.setattr(sweep_parts.time, "monotonic", lambda: clock[0])
+    s = study.load(reference[0])
+    parts = Parts(tmp_path / "results.parquet")
+    parts.start(provenance(s))
+    part = run_chunk(s, 0, threads=1)[0]
+
+    def on_disk():
+        return set(json.loads(parts.manifest_path.read_text())["parts"])
+
+    for chunk, at in [(0, 100.2), (1, 100.9), (2, 101.0), (3, 101.5), (4, 101.99)]:
+        clock[0] = at
+        parts.write(chunk, part)
+    assert on_disk() == {"0", "1", "2"}  # rewritten at 101.0 (1 s after the start) only
+    assert parts.recorded() == {0, 1, 2, 3, 4}
+    parts.flush()
+    assert on_disk() == {"0", "1", "2", "3", "4"}
+    saved = parts.manifest_path.stat().st_mtime_ns
+    parts.flush()  # nothing new: not rewritten
+    assert parts.manifest_path.stat().st_mtime_ns == saved
+
+    # a sweep stopped by an error after six parts, none rewritten meanwhile: all six recorded
+    monkeypatch.setattr(sweep_parts, "MANIFEST_SAVE_S", float("inf"))
+    original = Parts.write
+
+    def write_then_fail(self, chunk, part):
+        rows = original(self, chunk, part)
+        if len(self.recorded()) == 6:
+            raise sweep_parts.SimulationError("stopped here")
+        return rows
+
+    monkeypatch.setattr(Parts, "write", write_then_fail)
+    out = tmp_path / "stopped.parquet"
+    assert main(["sweep", str(reference[0]), "--out", str(out), "--quiet"]) == 2
+    written = Parts(out)
+    assert len(written.done()) == 6 and written.read() is not None
+    assert written.recorded() == written.done()
 
 
 # --- 3. fingerprinted inputs -----------------------------------------------------------------
@@ -297,10 +345,11 @@ def test_an_input_file_changed_during_the_run_stops_it_naming_the_file(tmp_path,
     if processes:
         in_processes(monkeypatch)
 
-    def write_then_edit(self, chunk, frame):
-        original(self, chunk, frame)
+    def write_then_edit(self, chunk, part):
+        rows = original(self, chunk, part)
         if not self.done() - {chunk}:  # the first part: chunks are still to run
             road_csv(tmp_path, scale=2.0)  # another road, another file size
+        return rows
 
     monkeypatch.setattr(Parts, "write", write_then_edit)
     assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 2

@@ -11,7 +11,8 @@ time writes an output (an OS lock on `<out>.lock`). Each finished chunk is writt
 once, atomically, as a Parquet part file in `<out>.parts/` and recorded (sha256, rows)
 in a manifest naming the study file's sha256, every input file's path and sha256, the
 package version, the sha256 of the vbi sources and the generated kernels' hashes
-(vbi.sweep_parts). A sweep killed at any moment loses at most the chunks in flight;
+(vbi.sweep_parts). A sweep killed at any moment loses at most the chunks in flight
+and the parts of its last second (written, not yet recorded: they are recomputed);
 `--resume` verifies the parts, recomputes any that is damaged, and runs the missing
 chunks of the same study with the same inputs and code; it reports a finished run as
 complete. The final table (a row per case: every axis value, then the metrics, column
@@ -135,11 +136,10 @@ def prepare_chunk(study, chunk: int, threads: int, templates=None):
 
 
 def integrate_chunk(study, prepared):
-    """(table part, provenance) of a prepared chunk (Crossings or batch.Cases): axis
-    values, then the metrics; the provenance names the kernels' hashes and the vbi
-    sources' sha256."""
-    import pandas as pd
-
+    """(table part, provenance) of a prepared chunk (Crossings or batch.Cases): the part's
+    columns, {name: values}, axis values then metrics (Parts.write makes them a Parquet
+    file; no DataFrame on the way, which cost 2-3 ms a part); the provenance names the
+    kernels' hashes and the vbi sources' sha256."""
     from . import batch
 
     rows, crossings = prepared
@@ -156,7 +156,7 @@ def integrate_chunk(study, prepared):
                               "written so far are kept") from None
     used = dict(kernels={c.kernel: c.module.INPUT_HASH for c in crossings},
                 vbi_sources_sha256=SOURCES_SHA256)
-    return pd.DataFrame(columns), used
+    return columns, used
 
 
 def run_chunk(study, chunk: int, threads: int | None = None, templates=None):
@@ -376,8 +376,8 @@ def _run_here(study, todo, finished, pool=None):
             prepared = coming.result()
             if k + 1 < len(todo):
                 coming = ahead.submit(prepare_chunk, study, todo[k + 1], threads, templates)
-            frame, used = integrate_chunk(study, prepared)
-            finished(chunk, frame, used)
+            part, used = integrate_chunk(study, prepared)
+            finished(chunk, part, used)
 
 
 _STUDY = None  # a worker process's study (`_adopt`)
@@ -634,6 +634,7 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
                              f"chunks are in {parts.folder}: continue with --resume\n")
             return 130
         finally:
+            parts.flush()  # the parts written so far recorded, whatever stopped the run
             if client is not None:
                 from .sweep_cluster import close
 
@@ -655,15 +656,14 @@ def _execute(args, study, parts, meta, todo, client, workers, stall_s, pool) -> 
     bar = tqdm(total=study.n_cases, initial=done, unit="case", desc=Path(study.path).stem,
                file=sys.stderr, disable=args.quiet, smoothing=0.05, dynamic_ncols=True)
 
-    def record(chunk, frame, used):
+    def record(chunk, part, used):
         if (used["kernels"].items() - meta["kernels"].items()
                 or used["vbi_sources_sha256"] != meta["vbi_sources_sha256"]):
             raise SimulationError(f"chunk {chunk} ran other code ({used}) than this sweep "
                                   f"(kernels {meta['kernels']}, vbi sources "
                                   f"{meta['vbi_sources_sha256']}): install the same vbi "
                                   "everywhere")
-        parts.write(chunk, frame)
-        bar.update(len(frame))
+        bar.update(parts.write(chunk, part))
 
     try:
         if client is None:

@@ -6,8 +6,9 @@
 - `Parts`: `<out>.parts/` holds `manifest.json` (what the run is made from, see
   vbi.sweep.provenance; the Arrow schema every part shares; each written part's sha256
   and row count) and `part-NNNNNN.parquet` per finished chunk. A part is written
-  atomically, then recorded in the manifest, which is rewritten atomically (a kill
-  between the two leaves a part that is not recorded: it is recomputed). A part is
+  atomically, then recorded in the manifest, which is rewritten atomically at most every
+  MANIFEST_SAVE_S while parts come in and once more when the run ends or stops (a kill
+  leaves the parts written since the last rewrite unrecorded: they are recomputed). A part is
   trusted only if its bytes have the recorded sha256, its schema is the manifest's and
   it holds exactly its chunk's cases (`verify`): on --resume a part that fails is reported
   in one line and recomputed, and assembly refuses one.
@@ -23,11 +24,12 @@ from __future__ import annotations
 import errno
 import fcntl
 import hashlib
-import io
 import json
+import math
 import os
 import shutil
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +47,11 @@ REPORTED = 10
 #: closes, about 7 kB each for 35 columns, so a row group per part (4000 for the million)
 #: grew the assembly by 260 MB; gathered, 16 row groups and 18 MB of rows at a time
 ROW_GROUP_ROWS = 65536
+#: the manifest is rewritten at most this often (s) while parts come in, and when the run
+#: ends, fails or is interrupted (`Parts.flush`): rewritten after every part it cost
+#: O(parts^2), 3 ms a part at 2000 parts and 9 at 10 000 (MAX_PARTS); a kill loses the
+#: record of the last second's parts at most, which --resume recomputes
+MANIFEST_SAVE_S = 1.0
 
 
 def note(message: str) -> None:
@@ -130,6 +137,8 @@ class Parts:
         self.folder = Path(f"{out}.parts")
         self.manifest_path = self.folder / "manifest.json"
         self.manifest: dict | None = None
+        self._saved_at = -math.inf  # time.monotonic() of the last rewrite
+        self._unsaved = False  # parts recorded here since then
 
     # the manifest
     def exists(self) -> bool:
@@ -151,6 +160,12 @@ class Parts:
     def _save(self) -> None:
         text = json.dumps(self.manifest, indent=None, separators=(",", ":"))
         atomic_write_text(self.manifest_path, text, "--out")
+        self._saved_at, self._unsaved = time.monotonic(), False
+
+    def flush(self) -> None:
+        """Rewrite the manifest if parts were recorded since its last rewrite."""
+        if self._unsaved:
+            self._save()
 
     def start(self, meta: dict) -> None:
         """A new, empty parts folder for the run `meta` describes."""
@@ -185,12 +200,19 @@ class Parts:
     def recorded(self) -> set[int]:
         return {int(c) for c in (self.manifest or {}).get("parts", {})}
 
-    def write(self, chunk: int, frame) -> None:
-        """Write a chunk's table part atomically, then record its sha256 and row count
-        (and, for the first part, the schema all parts share) in the manifest."""
-        buffer = io.BytesIO()
-        frame.to_parquet(buffer, index=False)
-        data = buffer.getvalue()
+    def write(self, chunk: int, frame) -> int:
+        """Write a chunk's table part ({column: values}, or a DataFrame) atomically, then
+        record its sha256 and row count (and, for the first part, the schema all parts
+        share) in the manifest, rewritten if MANIFEST_SAVE_S have passed since the last;
+        the number of rows. The columns become an Arrow table directly (pandas'
+        to_parquet converted them one by one: 4.5 ms against 1.5 for a part of 250 cases)."""
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        table = pa.table({name: np.asarray(frame[name]) for name in frame})
+        sink = pa.BufferOutputStream()
+        pq.write_table(table, sink)
+        data = sink.getvalue().to_pybytes()
         schema = arrow_schema(data)
         if self.manifest["schema"] is None:
             self.manifest["schema"] = schema
@@ -200,8 +222,11 @@ class Parts:
                                   "before it")
         atomic_write(self.path(chunk), lambda fh: fh.write(data), "--out")
         self.manifest["parts"][str(chunk)] = dict(sha256=hashlib.sha256(data).hexdigest(),
-                                                  rows=len(frame))
-        self._save()
+                                                  rows=table.num_rows)
+        self._unsaved = True
+        if time.monotonic() - self._saved_at >= MANIFEST_SAVE_S:
+            self._save()
+        return table.num_rows
 
     def verify(self, chunk: int, cases: range):
         """(Arrow table, None) of a part that is exactly as recorded, or (None, what is
