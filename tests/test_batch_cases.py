@@ -86,6 +86,12 @@ def test_metrics_of_one_call_are_each_case_alone_bit_for_bit(four):
     for i, crossing in enumerate(four):
         alone = batch.integrate(kernel, batch.pack([crossing]), together=False)[0]
         np.testing.assert_array_equal(together[i], alone)
+    # the road tables left apart (as batch.run packs them): the same call, the same bits
+    apart = batch.pack(four, roads_joined=False)
+    assert isinstance(apart[9], tuple) and apart[10] is None
+    assert batch._lane_groups(kernel, apart) == (groups, [])
+    np.testing.assert_array_equal(batch.integrate(kernel, apart, together=True), together)
+    np.testing.assert_array_equal(batch.integrate(kernel, apart, together=False), together)
 
 
 def test_only_cases_that_can_share_a_call_are_grouped():

@@ -225,9 +225,11 @@ def cases_of(crossings) -> list[Case]:
     return [Case.of(c) if isinstance(c, Crossing) else c for c in crossings]  # traffic: as is
 
 
-def pack(crossings) -> tuple:
+def pack(crossings, roads_joined: bool = True) -> tuple:
     """The arguments of rk4_batch for crossings (or Cases) sharing one kernel (metrics
-    zeroed)."""
+    zeroed). roads_joined=False: the road tables left as they are, a tuple of one per
+    case, and road_start None (`integrate` reads either; rk4_batch needs them joined):
+    joining a chunk's tables copied 160 kB a paper case, 24 us."""
     cases = cases_of(crossings)
     kernel = cases[0].module
     times = [c.time for c in cases]
@@ -243,7 +245,8 @@ def pack(crossings) -> tuple:
     return (np.concatenate(times), _offsets(times), np.concatenate(states), _offsets(states),
             np.array([c.params for c in cases]), np.concatenate(bridges),
             _offsets(bridges), np.concatenate(probes), _offsets(probes),
-            np.concatenate(roads), _offsets(roads),
+            np.concatenate(roads) if roads_joined else tuple(roads),
+            _offsets(roads) if roads_joined else None,
             np.concatenate([c.limits for c in cases]),
             np.array([c.unilateral for c in cases]), weighting, fs, weighted,
             np.zeros((len(cases), n_metrics)), np.zeros(len(cases), dtype=np.int64))
@@ -270,6 +273,11 @@ def _slices(arguments):
     times, time_start, _, _, params, bridges, bridge_start = arguments[:7]
     return ([times[time_start[i]:time_start[i + 1]] for i in range(len(params))],
             [bridges[bridge_start[i]:bridge_start[i + 1]] for i in range(len(params))])
+
+
+def _road(roads, road_start, i: int) -> np.ndarray:
+    """Case i's road table of packed arguments, joined or not (`pack`)."""
+    return roads[i] if road_start is None else roads[road_start[i]:road_start[i + 1]]
 
 
 def _grid_key(time) -> tuple:
@@ -308,7 +316,7 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
     shapes = [bridges[i][header + 2 * int(bridges[i][1]):] for i in together]
     keys = []
     for i in together:
-        road = roads[road_start[i]:road_start[i + 1]]
+        road = _road(roads, road_start, i)
         keys.append((_grid_key(times[i]), params[i, shared].tobytes(),
                      bridges[i][:header].tobytes(), shapes[len(keys)].size,
                      probes[probe_start[i]:probe_start[i + 1]].tobytes(), fs_hz[i],
@@ -360,7 +368,7 @@ def integrate(kernel, arguments, together: bool | None = None) -> np.ndarray:
                 states0[state_start[i]:state_start[i + 1]], params[i],
                 bridges[bridge_start[i]:bridge_start[i + 1]],
                 probes[probe_start[i]:probe_start[i + 1]].reshape((rows, n_modes)),
-                roads[road_start[i]:road_start[i + 1]],
+                _road(roads, road_start, i),
                 limits[state_start[i]:state_start[i + 1]])
 
     def one(i):
@@ -451,7 +459,8 @@ def run(crossings, groups=tuple(METRIC_GROUPS), together: bool | None = None
     for indices in by_kernel.values():
         group = [cases[i] for i in indices]
         try:
-            values[indices] = integrate(group[0].module, pack(group), together)
+            values[indices] = integrate(group[0].module, pack(group, roads_joined=False),
+                                        together)
         except SimulationError as e:
             e.case = indices[e.case]  # its index among `crossings`
             raise

@@ -902,8 +902,9 @@ def shared_table(road, surface, x_start: float, x_end: float, margin: float = 0.
     if kept is not None:
         scale = _power_of_two_scale(G_d0, kept[0])
         if scale is not None and np.array_equal(surface.amplitude, kept[1] * scale):
-            table = kept[2].copy()
-            table[2:] *= scale  # heights and slopes; not x0 and h
+            table = np.empty_like(kept[2])
+            table[:2] = kept[2][:2]  # x0 and h
+            np.multiply(kept[2][2:], scale, out=table[2:])  # heights and slopes: one pass
             return table
     table = road_table(surface, x_start, x_end, road.contact_length, margin)
     if table.nbytes <= ROAD_TABLES_BYTES:
