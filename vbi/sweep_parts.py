@@ -49,7 +49,7 @@ REPORTED = 10
 ROW_GROUP_ROWS = 65536
 #: the manifest is rewritten at most this often (s) while parts come in, and when the run
 #: ends, fails or is interrupted (`Parts.flush`): rewritten after every part it cost
-#: O(parts^2), 3 ms a part at 2000 parts and 9 at 10 000 (MAX_PARTS); a kill loses the
+#: O(parts^2), 4 ms of CPU a part at 2000 parts and 17 at 10 000 (MAX_PARTS); a kill loses the
 #: record of the last second's parts at most, which --resume recomputes
 MANIFEST_SAVE_S = 1.0
 
