@@ -208,7 +208,11 @@ def main() -> int:
     parser.add_argument("--repeats", type=int, default=9)
     parser.add_argument("--loop-cases", type=int, default=16)
     parser.add_argument("--ivp-cases", type=int, default=3)
-    parser.add_argument("--command-cases", type=int, default=4000,
+    # 8000: between 4000 and 8000 cases the slope still held the worker processes' first
+    # chunks (1.0 ms a case against 0.64 between 8000 and 16 000, by hand, minutes apart;
+    # the extrapolations from 4000 / 8000 were 17.8 and 19.1 min where the full runs took
+    # 12.9 and 12.2)
+    parser.add_argument("--command-cases", type=int, default=8000,
                         help="cases of the smaller whole-command sweep (the larger: twice)")
     parser.add_argument("--command-rounds", type=int, default=3)
     args = parser.parse_args()
