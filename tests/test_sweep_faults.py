@@ -9,6 +9,7 @@ import hashlib
 import http.server
 import json
 import os
+import signal
 import socket
 import ssl
 import subprocess
@@ -429,6 +430,41 @@ def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
              and Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"]
     assert not alive
     assert 0 < len(parts.done()) < 32 and not out.exists()
+    assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
+    assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
+                                  check_exact=True)
+
+
+@pytest.mark.parametrize("processes", [False, True])
+def test_ctrl_c_records_every_part_written_and_resume_finishes(reference, tmp_path, processes):
+    """SIGINT to a sweep (here, or in worker processes, which ignore it): exit 130, one
+    line naming the chunks kept, and the parts on disk recorded in the manifest although
+    none was rewritten while the run went (MANIFEST_SAVE_S made endless: the flush on the
+    way out records them; only a part caught between its rename and its record, as the
+    signal lands, may be left unrecorded, and is recomputed); --resume gives the
+    uninterrupted table."""
+    study_file = write(tmp_path, "study.toml", BIG)  # 480 cases in 80 chunks
+    out, whole = tmp_path / "results.parquet", tmp_path / "whole.parquet"
+    parts = Parts(out)
+    setup = "sweep_parts.MANIFEST_SAVE_S = float('inf'); " + (
+        "sweep.PROCESS_MIN_CASES = 1; " if processes else "")
+    command = [sys.executable, "-c", "import sys; from vbi import sweep, sweep_parts; "
+               + setup + "from vbi.cli import main; sys.exit(main(sys.argv[1:]))",
+               "sweep", str(study_file), "--out", str(out), "--quiet"]
+    running = subprocess.Popen(command, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while len(parts.done()) < 3 and running.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.002)
+    running.send_signal(signal.SIGINT)
+    _, err = running.communicate(timeout=60)
+    assert running.returncode == 130, err
+    done = parts.done()
+    assert 3 <= len(done) < 80 and not out.exists()
+    recorded = parts.recorded() if parts.read() is not None else set()
+    assert recorded <= done and len(recorded) >= len(done) - 1  # at most the one in hand
+    assert err.endswith(f"vbi: interrupted; {len(recorded)} of 80 chunks are in "
+                        f"{parts.folder}: continue with --resume\n") and "Traceback" not in err
     assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
     assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
     pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
