@@ -436,35 +436,52 @@ def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
                                   check_exact=True)
 
 
+#: run in a child sweep: Ctrl-C as a terminal delivers it (a child inherits an ignored
+#: SIGINT, and Python then installs no KeyboardInterrupt handler), the manifest never
+#: rewritten while parts come in, and the run held after its third part is recorded, so
+#: that the signal lands there: "held" on stdout says so
+HELD_AFTER_THREE_PARTS = """
+import signal, sys, time
+from vbi import sweep, sweep_parts
+signal.signal(signal.SIGINT, signal.default_int_handler)
+sweep_parts.MANIFEST_SAVE_S = float("inf")
+write = sweep_parts.Parts.write
+def held(self, chunk, part):
+    rows = write(self, chunk, part)
+    if len(self.recorded()) == 3:
+        print("held", flush=True)
+        time.sleep(120)
+    return rows
+sweep_parts.Parts.write = held
+"""
+
+
 @pytest.mark.parametrize("processes", [False, True])
-def test_ctrl_c_records_every_part_written_and_resume_finishes(reference, tmp_path, processes):
+def test_ctrl_c_records_every_part_written_and_resume_finishes(tmp_path, processes):
     """SIGINT to a sweep (here, or in worker processes, which ignore it): exit 130, one
-    line naming the chunks kept, and the parts on disk recorded in the manifest although
-    none was rewritten while the run went (MANIFEST_SAVE_S made endless: the flush on the
-    way out records them; only a part caught between its rename and its record, as the
-    signal lands, may be left unrecorded, and is recomputed); --resume gives the
-    uninterrupted table."""
+    line naming the chunks kept, and every part on disk recorded in the manifest although
+    none was rewritten while the run went (the flush on the way out records them);
+    --resume gives the uninterrupted table."""
     study_file = write(tmp_path, "study.toml", BIG)  # 480 cases in 80 chunks
     out, whole = tmp_path / "results.parquet", tmp_path / "whole.parquet"
     parts = Parts(out)
-    setup = "sweep_parts.MANIFEST_SAVE_S = float('inf'); " + (
-        "sweep.PROCESS_MIN_CASES = 1; " if processes else "")
-    command = [sys.executable, "-c", "import sys; from vbi import sweep, sweep_parts; "
-               + setup + "from vbi.cli import main; sys.exit(main(sys.argv[1:]))",
-               "sweep", str(study_file), "--out", str(out), "--quiet"]
-    running = subprocess.Popen(command, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
-    while len(parts.done()) < 3 and running.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.002)
-    running.send_signal(signal.SIGINT)
-    _, err = running.communicate(timeout=60)
+    setup = HELD_AFTER_THREE_PARTS + ("sweep.PROCESS_MIN_CASES = 1\n" if processes else "")
+    command = [sys.executable, "-c", setup + "from vbi.cli import main\n"
+               "sys.exit(main(sys.argv[1:]))", "sweep", str(study_file), "--out", str(out),
+               "--quiet"]
+    running = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+    try:
+        assert running.stdout.readline() == "held\n"  # EOF if the sweep ended instead
+        running.send_signal(signal.SIGINT)
+        _, err = running.communicate(timeout=60)
+    finally:
+        running.kill()
     assert running.returncode == 130, err
-    done = parts.done()
-    assert 3 <= len(done) < 80 and not out.exists()
-    recorded = parts.recorded() if parts.read() is not None else set()
-    assert recorded <= done and len(recorded) >= len(done) - 1  # at most the one in hand
-    assert err.endswith(f"vbi: interrupted; {len(recorded)} of 80 chunks are in "
-                        f"{parts.folder}: continue with --resume\n") and "Traceback" not in err
+    assert err == (f"vbi: interrupted; 3 of 80 chunks are in {parts.folder}: continue with "
+                   "--resume\n")
+    assert parts.read() is not None and parts.recorded() == parts.done() and \
+        len(parts.done()) == 3 and not out.exists()
     assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
     assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
     pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
