@@ -215,8 +215,9 @@ TRAFFIC_STREAM_FIELDS = (
     _f(TRAFFIC, "duration", 60.0, "s", "arrivals at the bridge within [0, duration), the "
        "first at t = 0",
        upper=3600.0),
-    _f(TRAFFIC, "mix", {DEFAULT_MODEL: 1.0}, "-", "share of each library model, e.g. "
-       "{half_car = 0.8, truck_3axle = 0.2} (normalised)", kind="value"),
+    _f(TRAFFIC, "mix", {DEFAULT_MODEL: 1.0}, "-", "share of each library model (`vbi "
+       f"models` lists them), e.g. {{{DEFAULT_MODEL} = 0.8, <model> = 0.2}} (normalised)",
+       kind="value"),
     _f(TRAFFIC, "speed_kmh", 72.0, "km/h", "mean speed", "range", lower=1e-6, upper=500.0),
     _f(TRAFFIC, "speed_sd_kmh", 0.0, "km/h", "standard deviation of the speed (normal, cut "
        "at +-2 sd)", "nonnegative", upper=100.0),

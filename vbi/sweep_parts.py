@@ -200,7 +200,7 @@ class Parts:
     def recorded(self) -> set[int]:
         return {int(c) for c in (self.manifest or {}).get("parts", {})}
 
-    def write(self, chunk: int, frame) -> int:
+    def write(self, chunk: int, part) -> int:
         """Write a chunk's table part ({column: values}, or a DataFrame) atomically, then
         record its sha256 and row count (and, for the first part, the schema all parts
         share) in the manifest, rewritten if MANIFEST_SAVE_S have passed since the last;
@@ -209,7 +209,7 @@ class Parts:
         import pyarrow as pa
         import pyarrow.parquet as pq
 
-        table = pa.table({name: np.asarray(frame[name]) for name in frame})
+        table = pa.table({name: np.asarray(part[name]) for name in part})
         sink = pa.BufferOutputStream()
         pq.write_table(table, sink)
         data = sink.getvalue().to_pybytes()

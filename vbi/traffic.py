@@ -99,14 +99,15 @@ def stream_vehicles(scenario: Scenario) -> Scenario:
     sd, to 0.1 km/h), oncoming with probability `oncoming`; every model at its defaults. One
     seeded generator (numpy PCG64) draws them in that order, so a seed gives one stream."""
     from .kernels import available_models
-    from .params import set_field
+    from .params import DEFAULT_MODEL, set_field
 
     t = scenario.traffic
     mix = t.mix
     models = available_models()
     if not isinstance(mix, dict) or not mix:
         raise InputError(f"traffic.mix: {mix!r} is not allowed; it must be a table of "
-                         "model = share, e.g. {half_car = 0.8, truck_3axle = 0.2}")
+                         f"model = share, e.g. {{{DEFAULT_MODEL} = 1.0}}; models: "
+                         f"{', '.join(models)}")
     for model, share in mix.items():
         if model not in models:
             raise InputError(f"traffic.mix: {model!r} is not a model of the library; allowed: "
