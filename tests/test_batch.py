@@ -214,6 +214,39 @@ def test_initial_state_is_static_equilibrium_on_its_own_road_from_one_shared_mat
         assert np.abs(accelerations).max() < 1e-12 * np.abs(f[nv:]).max() + 1e-9
 
 
+def test_initial_states_are_shared_exactly_where_the_vehicle_and_road_table_are_equal(
+        monkeypatch):
+    """Crossings of equal vehicle parameters on equal road tables (a study's bridge axes on
+    common roads) share one initial state, computed once: bit for bit the state each
+    computes alone; another class, seed or vehicle parameter computes its own; a road whose
+    table is not shared (smooth) is never kept."""
+    from vbi import crossing as crossing_module
+
+    base = SCENARIOS[0].replace(**{"road.class": "C", "road.seed": 41})
+    variants = {"EI": {"bridge.EI": 4e8}, "modes": {"bridge.modes": 2},
+                "class": {"road.class": "D"}, "seed": {"road.seed": 42},
+                "mass": {"vehicle.m_a": 1500.0}, "smooth": {"road.class": "smooth"}}
+    crossings = {"base": Crossing(base)} | {name: Crossing(base.replace(**o))
+                                            for name, o in variants.items()}
+    alone = {}
+    for name, c in crossings.items():
+        crossing_module._INITIAL_STATES.clear()
+        alone[name] = c.initial_state()
+    crossing_module._INITIAL_STATES.clear()
+    computed = []
+    original = Crossing.system_matrix
+    monkeypatch.setattr(Crossing, "system_matrix",
+                        lambda self, *a, **k: computed.append(1) or original(self, *a, **k))
+    for name in ["base", "EI", "modes", "class", "seed", "mass", "smooth", "EI", "base"]:
+        state = crossings[name].initial_state()
+        assert state.dtype == alone[name].dtype and np.array_equal(state, alone[name]), name
+        state[:] = 7.0  # the caller's own array: the kept state is unchanged
+    # base, class, seed, mass and smooth computed; EI and modes share base's (twice each)
+    assert len(computed) == 5
+    assert not np.array_equal(alone["class"], alone["base"])
+    assert alone["modes"].size == alone["base"].size - 4  # 2 modes fewer, the vehicle's alike
+
+
 def test_prepare_by_configuration_equals_prepare_one_by_one():
     """batch.prepare with configuration keys (realisations share their configuration's
     bridge, grid and checks) gives the Crossings of preparing each case in full, and the

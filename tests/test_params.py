@@ -80,3 +80,23 @@ def test_integer_fields_keep_every_digit():
     assert params.load(None, [f"road.seed={big}"]).road.seed == big
     assert params.Scenario().replace(**{"road.seed": big}).road.seed == big
     assert params.load(None, ["bridge.modes=1e1"]).bridge.modes == 10
+
+
+def test_a_section_reads_and_sets_its_fields_as_attributes_and_copies_apart():
+    """Section: fields read and set as attributes, `_values` a copy, an unknown name an
+    AttributeError naming section.field, no private names settable; a scenario's copy
+    (replace, with_road_seed) changes apart from the original; pickling keeps it."""
+    import pickle
+
+    s = params.Scenario()
+    assert s.bridge.EI == s.bridge._values["EI"] and s.bridge._values is not s.bridge._values
+    with pytest.raises(AttributeError, match=r"bridge\.no_such_field"):
+        s.bridge.no_such_field  # noqa: B018
+    with pytest.raises(AttributeError, match="not a field"):
+        s.bridge._hidden = 1
+    copy = s.with_road_seed(99)
+    copy.bridge.EI = 1.0
+    assert s.bridge.EI != 1.0 and s.road.seed != 99 and copy.road.seed == 99
+    again = pickle.loads(pickle.dumps(copy))
+    assert again == copy and again.bridge.EI == 1.0 and again.bridge._name == "bridge"
+    assert params.Scenario().replace(**{"bridge.EI": 1.0}).bridge == copy.bridge

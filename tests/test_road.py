@@ -603,3 +603,32 @@ def test_a_realisation_of_a_smooth_or_given_road_is_that_road(tmp_path):
     section.seed = -1
     with pytest.raises(InputError, match="road.seed: -1 is not allowed"):
         road.realisation(surface, section)
+
+
+def test_a_surface_that_is_not_its_sections_gets_its_own_table():
+    # shared_table's check of the amplitudes (once per amplitude array): a surface whose
+    # amplitudes are not 2^k times the kept table's, under the same key, is computed anew,
+    # before and after the classes' arrays have been checked
+    road.clear_kept_tables()
+    span = (-2.987, 102.987)
+    section_c = road_section(seed=8, **{"class": "C"})
+    section_d = road_section(seed=8, **{"class": "D"})
+    for section in (section_c, section_d, section_d):
+        surface = road.from_config(section)
+        assert np.array_equal(road.shared_table(section, surface, *span),
+                              road.road_table(surface, *span))
+    surface = road.from_config(section_d)
+    odd = road.Harmonics(surface.n, 3.0 * surface.amplitude, surface.phase)
+    assert np.array_equal(road.shared_table(section_d, odd, *span), road.road_table(odd, *span))
+    assert np.array_equal(road.shared_table(section_d, surface, *span),
+                          road.road_table(surface, *span))
+
+
+def test_table_keys_are_equal_exactly_when_shared_tables_are():
+    span = (-2.987, 102.987)
+    key = lambda **f: road.table_key(road_section(**f), *span, margin=1.0)  # noqa: E731
+    assert key(seed=1) == key(seed=1) != key(seed=2)
+    assert key(seed=1, **{"class": "B"}) != key(seed=1, **{"class": "C"})
+    assert key(seed=1, contact_length=0.2) != key(seed=1)
+    assert key(**{"class": "smooth"}) is None
+    assert road.table_key(road_section(seed=1), 0.0, 50.0) != key(seed=1)

@@ -95,6 +95,15 @@ def test_a_cases_scenario_is_the_base_with_its_axis_values_and_seed(monkeypatch)
         s.base.with_road_seed(-1)
 
 
+def test_grid_index_is_numpys_row_major_unravel_and_refuses_cases_outside():
+    for shape in [(3,), (2, 3, 4), (5, 1, 2), (1,)]:
+        for i in range(int(np.prod(shape))):
+            assert study.grid_index(i, shape) == [int(k) for k in np.unravel_index(i, shape)]
+        for outside in (-1, int(np.prod(shape))):
+            with pytest.raises(IndexError, match=f"case {outside} is outside"):
+                study.grid_index(outside, shape)
+
+
 def test_table_rows_equal_single_runs_with_units_and_provenance(reference):
     path, table, out = reference
     assert len(table) == 48

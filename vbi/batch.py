@@ -36,6 +36,7 @@ from . import comfort
 from .crossing import Crossing
 from .errors import InputError, SimulationError
 from .kernels import bonded
+from .recent import keep
 from .result import unit_of
 from .summary import sampling_rate
 
@@ -85,11 +86,9 @@ def prepare(scenarios, threads: int = 1, configurations=None, templates=None
     firsts = sorted(i for key, i in first.items() if key not in templates)
     out = dict(zip(firsts, _map(_prepared, [scenarios[i] for i in firsts], threads),
                    strict=True))
-    chosen = {key: templates.pop(key) if key in templates else out[i]
-              for key, i in first.items()}
-    templates.update(chosen)  # the most recently used last
-    while len(templates) > TEMPLATES_KEPT:
-        del templates[next(iter(templates))]
+    chosen = {key: templates[key] if key in templates else out[i] for key, i in first.items()}
+    for key, template in chosen.items():
+        keep(templates, key, template, TEMPLATES_KEPT)
     rest = [i for i in range(len(scenarios)) if i not in out]
     made = _map(lambda i: with_road_seed(chosen[keys[i]], scenarios[i]), rest, threads)
     out.update(zip(rest, made, strict=True))
@@ -260,7 +259,8 @@ def _first_alike(keys, arrays) -> np.ndarray:
     for i, key in enumerate(keys):
         candidates = buckets.setdefault(key, [])
         for j in candidates:
-            if all(np.array_equal(a, b) for a, b in zip(arrays[i], arrays[j], strict=True)):
+            if all(a is b or np.array_equal(a, b)
+                   for a, b in zip(arrays[i], arrays[j], strict=True)):
                 first[i] = j
                 break
         else:

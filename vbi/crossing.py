@@ -23,6 +23,7 @@ from .bridge import output_positions
 from .errors import InputError, SimulationError
 from .kernels import load, parameter_array, rk4, scenario_values
 from .params import Scenario
+from .recent import keep, recall
 from .result import Result
 
 #: largest |vehicle displacement| (m), |rotation| (rad) and rates (per s) a run may reach;
@@ -39,6 +40,12 @@ BYTES_PER_ENTRY = 8 * 6
 #: (r, c, stable); cleared when full
 STABILITY_CACHE = 1024
 _STABILITY: dict = {}
+
+#: initial states kept per process (the most recently used): the vehicle's equilibrium on
+#: a road table at t = 0, shared by the crossings of equal vehicle parameters and equal
+#: tables (a study's bridge axes on common roads)
+INITIAL_STATES_KEPT = 64
+_INITIAL_STATES: dict = {}
 
 
 def _vehicle_alone_bridge(length: float) -> np.ndarray:
@@ -162,6 +169,7 @@ class Crossing:
         self.road_span = (x_lo, x_hi)  # m: the contacts' reach, the table's less its margin
         self.road = road_module.shared_table(scenario.road, self.harmonics, *self.road_span,
                                              margin=1.0)
+        self.road_key = road_module.table_key(scenario.road, *self.road_span, margin=1.0)
         self.time = motion.step_grid(nodes, scenario.run.dt)
         self.unilateral = scenario.run.contact == "unilateral"
         self._check_stability()
@@ -179,6 +187,7 @@ class Crossing:
         crossing.harmonics = road_module.realisation(self.harmonics, scenario.road)
         crossing.road = road_module.shared_table(scenario.road, crossing.harmonics,
                                                  *self.road_span, margin=1.0)
+        crossing.road_key = road_module.table_key(scenario.road, *self.road_span, margin=1.0)
         return crossing
 
     # --- checks before the run ----------------------------------------------------------
@@ -385,9 +394,19 @@ class Crossing:
         state = np.zeros(2 * (nv + self.n_modes))
         if nv == 0:
             return state
-        _, f = self.system_matrix(0.0, columns=0,
-                                  bridge=_vehicle_alone_bridge(self.bridge.length), n_modes=0)
-        state[:nv] = np.linalg.solve(self.rest_stiffness(), -f[nv:2 * nv])
+        # what it reads: the kernel, the vehicle's parameters, the span and the road table
+        # (equal tables: equal road_key; none for a road whose table is not shared)
+        key = None if self.road_key is None else (
+            self.kernel.__name__, self.derivative_from, self.params.tobytes(),
+            self.bridge.length, self.road_key)
+        kept = recall(_INITIAL_STATES, key)
+        if kept is None:
+            _, f = self.system_matrix(0.0, columns=0, n_modes=0,
+                                      bridge=_vehicle_alone_bridge(self.bridge.length))
+            kept = np.linalg.solve(self.rest_stiffness(), -f[nv:2 * nv])
+            if key is not None:
+                keep(_INITIAL_STATES, key, kept, INITIAL_STATES_KEPT)
+        state[:nv] = kept
         return state
 
     def rest_stiffness(self) -> np.ndarray:

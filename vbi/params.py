@@ -287,22 +287,27 @@ def section_fields(section: str, model: str = DEFAULT_MODEL) -> tuple[Field, ...
 
 
 class Section:
-    """The values of one section, read and set as attributes (`scenario.bridge.EI`)."""
+    """The values of one section, read and set as attributes (`scenario.bridge.EI`): each
+    an instance attribute (read without a method call: a sweep reads a few dozen per
+    case); `_values` is a copy of them as a dict."""
 
     def __init__(self, name: str, values: dict):
+        self.__dict__.update(values)
         object.__setattr__(self, "_name", name)
-        object.__setattr__(self, "_values", dict(values))
 
-    def __getattr__(self, key):
+    @property
+    def _values(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k != "_name"}
+
+    def __getattr__(self, key):  # only for a name that is not a field
         if key.startswith("_"):  # not a field (e.g. pickle looking for __setstate__)
             raise AttributeError(key)
-        try:
-            return self._values[key]
-        except KeyError:
-            raise AttributeError(f"{self._name}.{key}") from None
+        raise AttributeError(f"{self._name}.{key}")
 
     def __setattr__(self, key, value):
-        self._values[key] = value
+        if key.startswith("_"):
+            raise AttributeError(f"{self._name}.{key}: not a field")
+        self.__dict__[key] = value
 
     def __eq__(self, other):
         return isinstance(other, Section) and self._values == other._values
@@ -311,11 +316,19 @@ class Section:
         return self._name, self._values
 
     def __setstate__(self, state):
+        self.__dict__.update(state[1])
         object.__setattr__(self, "_name", state[0])
-        object.__setattr__(self, "_values", dict(state[1]))
 
     def __repr__(self):
         return f"Section({self._name!r}, {self._values!r})"
+
+
+def _copied(section: Section) -> Section:
+    """A copy of a section (its values are numbers, strings and lists or tables that are
+    replaced, never changed in place: the copy may share them)."""
+    out = Section.__new__(Section)
+    out.__dict__.update(section.__dict__)
+    return out
 
 
 class Scenario:
@@ -396,9 +409,9 @@ class Scenario:
     def _copy(self) -> Scenario:
         out = Scenario.__new__(Scenario)
         for section in SECTIONS:
-            setattr(out, section, Section(section, getattr(self, section)._values))
-        out.vehicles = [Section(v._name, v._values) for v in self.vehicles]
-        out.traffic = Section(TRAFFIC, self.traffic._values)
+            setattr(out, section, _copied(getattr(self, section)))
+        out.vehicles = [_copied(v) for v in self.vehicles]
+        out.traffic = _copied(self.traffic)
         return out
 
     def with_road_seed(self, seed: int) -> Scenario:

@@ -51,6 +51,7 @@ import numpy as np
 
 from .errors import InputError
 from .files import atomic_write, read_text
+from .recent import keep, recall
 
 N0 = 0.1  # reference spatial frequency, cycles/m
 
@@ -876,44 +877,67 @@ _TABLES: dict = {}
 _TABLES_LOCK = threading.Lock()
 
 
+def table_key(road, x_start: float, x_end: float, margin: float = 0.0):
+    """What `shared_table` reads of the road to make the table of an ISO 8608 road section:
+    tables of equal keys are equal bit for bit (those of harmonics from_config(road) or
+    its realisation); None for a road whose table is not shared (measured, given
+    harmonics, smooth)."""
+    G_d0 = design_G_d(road) if not (road.profile_csv or road.harmonics_csv) else None
+    if G_d0 is None:
+        return None
+    return (road.seed, road.n_min, road.n_max, road.N, road.waviness, road.amplitude,
+            road.contact_length, float(x_start), float(x_end), float(margin), G_d0)
+
+
 def shared_table(road, surface, x_start: float, x_end: float, margin: float = 0.0):
     """road_table(surface, x_start, x_end, road.contact_length, margin) of the surface
     from_config(road) of a `params.Road` section.
 
     ISO 8608 harmonics share a table with an earlier one of the same phases (seed), band,
-    N, waviness, amplitude convention, contact length and span: equal G_d(n0) (a study's
-    other configurations on common roads), the same table; G_d(n0) 4^k times the earlier
-    one's (the classes: CLASS_GD), that table times 2^k. Bit for bit the table computed
-    anew: the amplitudes are then exactly 2^k times the earlier ones (checked here), every
-    step from them to the table (complex products, FFT, sums, the moving average) is
-    linear in them, and a scaling by a power of 2 is exact in binary floating point
-    (tests/test_road.py compares the classes A to E with their tables computed anew).
-    The most recently used tables, ROAD_TABLES_BYTES at most, are kept; the caller gets
-    its own copy."""
-    G_d0 = design_G_d(road) if not (road.profile_csv or road.harmonics_csv) else None
-    if G_d0 is None or not np.any(surface.amplitude):
+    N, waviness, amplitude convention, contact length and span (`table_key` but for
+    G_d(n0)): equal G_d(n0) (a study's other configurations on common roads), the same
+    table; G_d(n0) 4^k times the earlier one's (the classes: CLASS_GD), that table times
+    2^k. Bit for bit the table computed anew: the amplitudes are then exactly 2^k times
+    the earlier ones (checked here, once per amplitude array), every step from them to
+    the table (complex products, FFT, sums, the moving average) is linear in them, and a
+    scaling by a power of 2 is exact in binary floating point (tests/test_road.py compares
+    the classes A to E with their tables computed anew). The most recently used tables,
+    ROAD_TABLES_BYTES at most, are kept; the caller gets its own copy."""
+    key = table_key(road, x_start, x_end, margin)
+    if key is None:
         return road_table(surface, x_start, x_end, road.contact_length, margin)
-    key = (road.seed, road.n_min, road.n_max, road.N, road.waviness, road.amplitude,
-           road.contact_length, float(x_start), float(x_end), float(margin))
+    key, G_d0 = key[:-1], key[-1]
     with _TABLES_LOCK:
-        kept = _TABLES.pop(key, None)
-        if kept is not None:
-            _TABLES[key] = kept  # now the most recently used
+        kept = recall(_TABLES, key)
     if kept is not None:
-        scale = _power_of_two_scale(G_d0, kept[0])
-        if scale is not None and np.array_equal(surface.amplitude, kept[1] * scale):
-            table = np.empty_like(kept[2])
-            table[:2] = kept[2][:2]  # x0 and h
-            np.multiply(kept[2][2:], scale, out=table[2:])  # heights and slopes: one pass
-            return table
+        G_kept, table, checked = kept
+        scale = _power_of_two_scale(G_d0, G_kept)
+        if scale is not None and (checked.get(G_d0) is surface.amplitude
+                                  or _scaled_amplitudes(surface, checked, G_d0, scale)):
+            if scale == 1.0:
+                return table.copy()
+            out = np.empty_like(table)
+            out[:2] = table[:2]  # x0 and h
+            np.multiply(table[2:], scale, out=out[2:])  # heights and slopes: one pass
+            return out
+    if not np.any(surface.amplitude):
+        return road_table(surface, x_start, x_end, road.contact_length, margin)
     table = road_table(surface, x_start, x_end, road.contact_length, margin)
     if table.nbytes <= ROAD_TABLES_BYTES:
         with _TABLES_LOCK:
-            _TABLES.pop(key, None)
-            _TABLES[key] = (G_d0, surface.amplitude, table.copy())
-            while sum(entry[2].nbytes for entry in _TABLES.values()) > ROAD_TABLES_BYTES:
-                del _TABLES[next(iter(_TABLES))]  # the least recently used
+            keep(_TABLES, key, (G_d0, table.copy(), {G_d0: surface.amplitude}),
+                 nbytes=ROAD_TABLES_BYTES, size=lambda entry: entry[1].nbytes)
     return table
+
+
+def _scaled_amplitudes(surface, checked: dict, G_d0: float, scale: float) -> bool:
+    """surface's amplitudes are `scale` times the kept table's, exactly (remembered in
+    `checked` for this G_d0 and amplitude array: a study's cases share the array)."""
+    G_kept = next(iter(checked))
+    if not np.array_equal(surface.amplitude, checked[G_kept] * scale):
+        return False
+    checked[G_d0] = surface.amplitude  # a reference: the array lives while it is kept
+    return True
 
 
 def _power_of_two_scale(G_d0: float, G_kept: float) -> float | None:

@@ -48,6 +48,7 @@ import numpy as np
 from . import budget, params
 from .errors import InputError
 from .params import Scenario
+from .recent import keep, recall
 
 REALISATIONS = "road.realisations"
 #: the column of the realisation index and of the derived road seed
@@ -185,7 +186,7 @@ class Study:
 
     def case(self, i: int) -> tuple[dict, Scenario]:
         """({column: value} of the axes, scenario) of case i (row-major grid index)."""
-        index = np.unravel_index(i, self.shape)
+        index = grid_index(i, self.shape)
         row, overrides = {"case [-]": i}, {}
         position = list(index)
         if self.realisations:
@@ -201,17 +202,16 @@ class Study:
         row[f"{REALISATION} [-]"], row[f"{SEED} [-]"] = realisation, seed
         # a configuration's realisations: its scenario (kept) with the case's seed
         key = tuple(position)
-        scenario = self._scenarios.pop(key) if key in self._scenarios else \
-            self.base.replace(**overrides)
-        self._scenarios[key] = scenario  # the most recently used last
-        while len(self._scenarios) > SCENARIOS_KEPT:
-            del self._scenarios[next(iter(self._scenarios))]
+        scenario = recall(self._scenarios, key)
+        if scenario is None:
+            scenario = keep(self._scenarios, key, self.base.replace(**overrides),
+                            SCENARIOS_KEPT)
         return {c: row[c] for c in self.columns()}, scenario.with_road_seed(seed)
 
     def configuration_of(self, i: int) -> tuple[int, ...]:
         """The indices of case i along the axes other than the road's phases (seed,
         realisations): cases with the same differ in road.seed alone."""
-        index = list(np.unravel_index(i, self.shape))
+        index = grid_index(i, self.shape)
         if self.realisations:
             index.pop(self.realisation_position)
         return tuple(int(k) for a, k in zip(self.axes, index, strict=True) if a.name != SEED)
@@ -241,6 +241,18 @@ class Study:
 
 #: configurations' scenarios a Study keeps for its cases (`Study.case`)
 SCENARIOS_KEPT = 64
+
+
+def grid_index(i: int, shape: tuple[int, ...]) -> list[int]:
+    """numpy.unravel_index(i, shape) (row-major) as a list of ints, without numpy's call
+    (a sweep takes two a case)."""
+    rest, index = int(i), []
+    for size in reversed(shape):
+        rest, k = divmod(rest, size)
+        index.append(k)
+    if rest or i < 0:
+        raise IndexError(f"case {i} is outside a grid of shape {shape}")
+    return index[::-1]
 
 
 @functools.lru_cache(maxsize=256)
