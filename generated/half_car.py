@@ -1,4 +1,4 @@
-# vbi-generated: sha256=623373049a3f56a343c705b24b3a5dbc66cd2cf1b237119f5c03450bf20aaca2
+# vbi-generated: sha256=825d62101e75b7200a3bf0c68bb73aa423ff9e60a1ffb87be0cc9736f5bcac32
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "623373049a3f56a343c705b24b3a5dbc66cd2cf1b237119f5c03450bf20aaca2"
+INPUT_HASH = "825d62101e75b7200a3bf0c68bb73aa423ff9e60a1ffb87be0cc9736f5bcac32"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -1311,6 +1311,21 @@ _min = _select("<")
 
 
 @intrinsic
+def _beyond(typingctx, flags, value, limit):
+    """flags with 1.0 in every lane where not |value| <= limit (|value| > limit, or either
+    a NaN: an unordered comparison), lane by lane; the others as they were"""
+    def codegen(context, builder, sig, args):
+        flags, value, limit = args
+        fabs = cgutils.get_or_insert_function(builder.module,
+                                              ir.FunctionType(_VECTOR, [_VECTOR]),
+                                              f"llvm.fabs.v{LANES}f64")
+        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        return builder.select(outside, _vector(builder, numba.types.float64,
+                                               ir.Constant(ir.DoubleType(), 1.0)), flags)
+    return _LANES(flags, value, limit), codegen
+
+
+@intrinsic
 def _total(typingctx, v):
     """(v_0 + v_1) + (v_2 + v_3): the lanes added in a fixed order"""
     def codegen(context, builder, sig, args):
@@ -2146,6 +2161,11 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     qdd = numpy.zeros((npad, CASES))
     scale = numpy.zeros(npad)
     dscale = numpy.zeros(npad)
+    # limits[c, m] as row m, column c: one vector comparison per state entry and step
+    case_limits = numpy.empty((n, CASES))
+    for m in range(n):
+        for c in range(CASES):
+            case_limits[m, c] = limits[c, m]
     for j in range(n_modes):
         for c in range(CASES):
             omega2[j, c] = bridges[c, HEADER + j]
@@ -2660,24 +2680,24 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         slope_2 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
                           + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
 
-        bad = False
-        for c in range(CASES):
-            bad = bad | (not (abs(_lane(start_0, c)) <= limits[c, 0]))
-            bad = bad | (not (abs(_lane(start_rate_0, c)) <= limits[c, nq + 0]))
-            bad = bad | (not (abs(_lane(start_1, c)) <= limits[c, 1]))
-            bad = bad | (not (abs(_lane(start_rate_1, c)) <= limits[c, nq + 1]))
-            bad = bad | (not (abs(_lane(start_2, c)) <= limits[c, 2]))
-            bad = bad | (not (abs(_lane(start_rate_2, c)) <= limits[c, nq + 2]))
-            bad = bad | (not (abs(_lane(start_3, c)) <= limits[c, 3]))
-            bad = bad | (not (abs(_lane(start_rate_3, c)) <= limits[c, nq + 3]))
-            bad = bad | (not (abs(_lane(start_4, c)) <= limits[c, 4]))
-            bad = bad | (not (abs(_lane(start_rate_4, c)) <= limits[c, nq + 4]))
-            bad = bad | (not (abs(_lane(start_5, c)) <= limits[c, 5]))
-            bad = bad | (not (abs(_lane(start_rate_5, c)) <= limits[c, nq + 5]))
-            for j in range(n_modes):
-                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
-                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
-        if bad:
+        # 1.0 in the lane of a case with a state entry past its limit (or NaN)
+        beyond = _splat(0.0)
+        beyond = _beyond(beyond, start_0, _load2(case_limits, 0, 0))
+        beyond = _beyond(beyond, start_rate_0, _load2(case_limits, nq + 0, 0))
+        beyond = _beyond(beyond, start_1, _load2(case_limits, 1, 0))
+        beyond = _beyond(beyond, start_rate_1, _load2(case_limits, nq + 1, 0))
+        beyond = _beyond(beyond, start_2, _load2(case_limits, 2, 0))
+        beyond = _beyond(beyond, start_rate_2, _load2(case_limits, nq + 2, 0))
+        beyond = _beyond(beyond, start_3, _load2(case_limits, 3, 0))
+        beyond = _beyond(beyond, start_rate_3, _load2(case_limits, nq + 3, 0))
+        beyond = _beyond(beyond, start_4, _load2(case_limits, 4, 0))
+        beyond = _beyond(beyond, start_rate_4, _load2(case_limits, nq + 4, 0))
+        beyond = _beyond(beyond, start_5, _load2(case_limits, 5, 0))
+        beyond = _beyond(beyond, start_rate_5, _load2(case_limits, nq + 5, 0))
+        for j in range(n_modes):
+            beyond = _beyond(beyond, _load2(xq, j, 0), _load2(case_limits, N_VEHICLE + j, 0))
+            beyond = _beyond(beyond, _load2(xqd, j, 0), _load2(case_limits, nq + N_VEHICLE + j, 0))
+        if _total(beyond) != 0.0:
             return s + 1
         first, final = final, first
     return -1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=8227810ce0df08ba0f10840b2515bd1dc317b3f0799be36eb6873027efb15040
+# vbi-generated: sha256=1812a5f89722e1700fb9148f92971ca7c97bd0857d10999e017211720ed6aa38
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "8227810ce0df08ba0f10840b2515bd1dc317b3f0799be36eb6873027efb15040"
+INPUT_HASH = "1812a5f89722e1700fb9148f92971ca7c97bd0857d10999e017211720ed6aa38"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -979,6 +979,21 @@ _min = _select("<")
 
 
 @intrinsic
+def _beyond(typingctx, flags, value, limit):
+    """flags with 1.0 in every lane where not |value| <= limit (|value| > limit, or either
+    a NaN: an unordered comparison), lane by lane; the others as they were"""
+    def codegen(context, builder, sig, args):
+        flags, value, limit = args
+        fabs = cgutils.get_or_insert_function(builder.module,
+                                              ir.FunctionType(_VECTOR, [_VECTOR]),
+                                              f"llvm.fabs.v{LANES}f64")
+        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        return builder.select(outside, _vector(builder, numba.types.float64,
+                                               ir.Constant(ir.DoubleType(), 1.0)), flags)
+    return _LANES(flags, value, limit), codegen
+
+
+@intrinsic
 def _total(typingctx, v):
     """(v_0 + v_1) + (v_2 + v_3): the lanes added in a fixed order"""
     def codegen(context, builder, sig, args):
@@ -1355,6 +1370,11 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     qdd = numpy.zeros((npad, CASES))
     scale = numpy.zeros(npad)
     dscale = numpy.zeros(npad)
+    # limits[c, m] as row m, column c: one vector comparison per state entry and step
+    case_limits = numpy.empty((n, CASES))
+    for m in range(n):
+        for c in range(CASES):
+            case_limits[m, c] = limits[c, m]
     for j in range(n_modes):
         for c in range(CASES):
             omega2[j, c] = bridges[c, HEADER + j]
@@ -1527,12 +1547,12 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
             _store2(xqd, j, 0, rate)
             lane = j % LANES
 
-        bad = False
-        for c in range(CASES):
-            for j in range(n_modes):
-                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
-                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
-        if bad:
+        # 1.0 in the lane of a case with a state entry past its limit (or NaN)
+        beyond = _splat(0.0)
+        for j in range(n_modes):
+            beyond = _beyond(beyond, _load2(xq, j, 0), _load2(case_limits, N_VEHICLE + j, 0))
+            beyond = _beyond(beyond, _load2(xqd, j, 0), _load2(case_limits, nq + N_VEHICLE + j, 0))
+        if _total(beyond) != 0.0:
             return s + 1
         first, final = final, first
     return -1

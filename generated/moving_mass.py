@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5f96c90699baf2668c0a5a57852532ddb14145644f3b83388cf0533a8f59c2f8
+# vbi-generated: sha256=3afc16770306a6dd5240fbc43299fe821072e85b3caa1166045a814e089cb0d8
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "5f96c90699baf2668c0a5a57852532ddb14145644f3b83388cf0533a8f59c2f8"
+INPUT_HASH = "3afc16770306a6dd5240fbc43299fe821072e85b3caa1166045a814e089cb0d8"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

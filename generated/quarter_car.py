@@ -1,4 +1,4 @@
-# vbi-generated: sha256=6bf29e25e77eb56e4cde9825349862e08d6d78887d8dfcd4ed500665c547feeb
+# vbi-generated: sha256=dee9f420683f1b32728e1fbfc63fd0c7b7e16e6c8e28f17beb7e08253f4190bd
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "6bf29e25e77eb56e4cde9825349862e08d6d78887d8dfcd4ed500665c547feeb"
+INPUT_HASH = "dee9f420683f1b32728e1fbfc63fd0c7b7e16e6c8e28f17beb7e08253f4190bd"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -1067,6 +1067,21 @@ _min = _select("<")
 
 
 @intrinsic
+def _beyond(typingctx, flags, value, limit):
+    """flags with 1.0 in every lane where not |value| <= limit (|value| > limit, or either
+    a NaN: an unordered comparison), lane by lane; the others as they were"""
+    def codegen(context, builder, sig, args):
+        flags, value, limit = args
+        fabs = cgutils.get_or_insert_function(builder.module,
+                                              ir.FunctionType(_VECTOR, [_VECTOR]),
+                                              f"llvm.fabs.v{LANES}f64")
+        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        return builder.select(outside, _vector(builder, numba.types.float64,
+                                               ir.Constant(ir.DoubleType(), 1.0)), flags)
+    return _LANES(flags, value, limit), codegen
+
+
+@intrinsic
 def _total(typingctx, v):
     """(v_0 + v_1) + (v_2 + v_3): the lanes added in a fixed order"""
     def codegen(context, builder, sig, args):
@@ -1596,6 +1611,11 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     qdd = numpy.zeros((npad, CASES))
     scale = numpy.zeros(npad)
     dscale = numpy.zeros(npad)
+    # limits[c, m] as row m, column c: one vector comparison per state entry and step
+    case_limits = numpy.empty((n, CASES))
+    for m in range(n):
+        for c in range(CASES):
+            case_limits[m, c] = limits[c, m]
     for j in range(n_modes):
         for c in range(CASES):
             omega2[j, c] = bridges[c, HEADER + j]
@@ -1892,16 +1912,16 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         slope_1 = ((_load2(partial, 8, 0) + _load2(partial, 9, 0))
                           + (_load2(partial, 10, 0) + _load2(partial, 11, 0)))
 
-        bad = False
-        for c in range(CASES):
-            bad = bad | (not (abs(_lane(start_0, c)) <= limits[c, 0]))
-            bad = bad | (not (abs(_lane(start_rate_0, c)) <= limits[c, nq + 0]))
-            bad = bad | (not (abs(_lane(start_1, c)) <= limits[c, 1]))
-            bad = bad | (not (abs(_lane(start_rate_1, c)) <= limits[c, nq + 1]))
-            for j in range(n_modes):
-                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
-                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
-        if bad:
+        # 1.0 in the lane of a case with a state entry past its limit (or NaN)
+        beyond = _splat(0.0)
+        beyond = _beyond(beyond, start_0, _load2(case_limits, 0, 0))
+        beyond = _beyond(beyond, start_rate_0, _load2(case_limits, nq + 0, 0))
+        beyond = _beyond(beyond, start_1, _load2(case_limits, 1, 0))
+        beyond = _beyond(beyond, start_rate_1, _load2(case_limits, nq + 1, 0))
+        for j in range(n_modes):
+            beyond = _beyond(beyond, _load2(xq, j, 0), _load2(case_limits, N_VEHICLE + j, 0))
+            beyond = _beyond(beyond, _load2(xqd, j, 0), _load2(case_limits, nq + N_VEHICLE + j, 0))
+        if _total(beyond) != 0.0:
             return s + 1
         first, final = final, first
     return -1

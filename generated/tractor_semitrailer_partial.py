@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5407ce0d0b6ea8342a89b4e6b7dd859adc511540622cc08729a97f175b8e433f
+# vbi-generated: sha256=486b7a51143ed43087357158810e59f715b9d99ace6d7cd714142e0398a20ac2
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "5407ce0d0b6ea8342a89b4e6b7dd859adc511540622cc08729a97f175b8e433f"
+INPUT_HASH = "486b7a51143ed43087357158810e59f715b9d99ace6d7cd714142e0398a20ac2"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5
@@ -2114,6 +2114,21 @@ _min = _select("<")
 
 
 @intrinsic
+def _beyond(typingctx, flags, value, limit):
+    """flags with 1.0 in every lane where not |value| <= limit (|value| > limit, or either
+    a NaN: an unordered comparison), lane by lane; the others as they were"""
+    def codegen(context, builder, sig, args):
+        flags, value, limit = args
+        fabs = cgutils.get_or_insert_function(builder.module,
+                                              ir.FunctionType(_VECTOR, [_VECTOR]),
+                                              f"llvm.fabs.v{LANES}f64")
+        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        return builder.select(outside, _vector(builder, numba.types.float64,
+                                               ir.Constant(ir.DoubleType(), 1.0)), flags)
+    return _LANES(flags, value, limit), codegen
+
+
+@intrinsic
 def _total(typingctx, v):
     """(v_0 + v_1) + (v_2 + v_3): the lanes added in a fixed order"""
     def codegen(context, builder, sig, args):
@@ -3350,6 +3365,11 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     qdd = numpy.zeros((npad, CASES))
     scale = numpy.zeros(npad)
     dscale = numpy.zeros(npad)
+    # limits[c, m] as row m, column c: one vector comparison per state entry and step
+    case_limits = numpy.empty((n, CASES))
+    for m in range(n):
+        for c in range(CASES):
+            case_limits[m, c] = limits[c, m]
     for j in range(n_modes):
         for c in range(CASES):
             omega2[j, c] = bridges[c, HEADER + j]
@@ -4089,28 +4109,28 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         velocity_5 = ((_load2(partial, 36, 0) + _load2(partial, 37, 0))
                           + (_load2(partial, 38, 0) + _load2(partial, 39, 0)))
 
-        bad = False
-        for c in range(CASES):
-            bad = bad | (not (abs(_lane(start_0, c)) <= limits[c, 0]))
-            bad = bad | (not (abs(_lane(start_rate_0, c)) <= limits[c, nq + 0]))
-            bad = bad | (not (abs(_lane(start_1, c)) <= limits[c, 1]))
-            bad = bad | (not (abs(_lane(start_rate_1, c)) <= limits[c, nq + 1]))
-            bad = bad | (not (abs(_lane(start_2, c)) <= limits[c, 2]))
-            bad = bad | (not (abs(_lane(start_rate_2, c)) <= limits[c, nq + 2]))
-            bad = bad | (not (abs(_lane(start_3, c)) <= limits[c, 3]))
-            bad = bad | (not (abs(_lane(start_rate_3, c)) <= limits[c, nq + 3]))
-            bad = bad | (not (abs(_lane(start_4, c)) <= limits[c, 4]))
-            bad = bad | (not (abs(_lane(start_rate_4, c)) <= limits[c, nq + 4]))
-            bad = bad | (not (abs(_lane(start_5, c)) <= limits[c, 5]))
-            bad = bad | (not (abs(_lane(start_rate_5, c)) <= limits[c, nq + 5]))
-            bad = bad | (not (abs(_lane(start_6, c)) <= limits[c, 6]))
-            bad = bad | (not (abs(_lane(start_rate_6, c)) <= limits[c, nq + 6]))
-            bad = bad | (not (abs(_lane(start_7, c)) <= limits[c, 7]))
-            bad = bad | (not (abs(_lane(start_rate_7, c)) <= limits[c, nq + 7]))
-            for j in range(n_modes):
-                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
-                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
-        if bad:
+        # 1.0 in the lane of a case with a state entry past its limit (or NaN)
+        beyond = _splat(0.0)
+        beyond = _beyond(beyond, start_0, _load2(case_limits, 0, 0))
+        beyond = _beyond(beyond, start_rate_0, _load2(case_limits, nq + 0, 0))
+        beyond = _beyond(beyond, start_1, _load2(case_limits, 1, 0))
+        beyond = _beyond(beyond, start_rate_1, _load2(case_limits, nq + 1, 0))
+        beyond = _beyond(beyond, start_2, _load2(case_limits, 2, 0))
+        beyond = _beyond(beyond, start_rate_2, _load2(case_limits, nq + 2, 0))
+        beyond = _beyond(beyond, start_3, _load2(case_limits, 3, 0))
+        beyond = _beyond(beyond, start_rate_3, _load2(case_limits, nq + 3, 0))
+        beyond = _beyond(beyond, start_4, _load2(case_limits, 4, 0))
+        beyond = _beyond(beyond, start_rate_4, _load2(case_limits, nq + 4, 0))
+        beyond = _beyond(beyond, start_5, _load2(case_limits, 5, 0))
+        beyond = _beyond(beyond, start_rate_5, _load2(case_limits, nq + 5, 0))
+        beyond = _beyond(beyond, start_6, _load2(case_limits, 6, 0))
+        beyond = _beyond(beyond, start_rate_6, _load2(case_limits, nq + 6, 0))
+        beyond = _beyond(beyond, start_7, _load2(case_limits, 7, 0))
+        beyond = _beyond(beyond, start_rate_7, _load2(case_limits, nq + 7, 0))
+        for j in range(n_modes):
+            beyond = _beyond(beyond, _load2(xq, j, 0), _load2(case_limits, N_VEHICLE + j, 0))
+            beyond = _beyond(beyond, _load2(xqd, j, 0), _load2(case_limits, nq + N_VEHICLE + j, 0))
+        if _total(beyond) != 0.0:
             return s + 1
         first, final = final, first
     return -1

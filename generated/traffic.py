@@ -1,4 +1,4 @@
-# vbi-generated: sha256=9a0e923bf6a0c60041fb33d4d1dd689feba6446cf9e5f741eef8221d504e91fd
+# vbi-generated: sha256=03b9a6e42d788fd9c59b93ee4b5e870b49b13cea0e536e96677e8680d23e2516
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with fastmath.py.j2, trig.py.j2, bridge_road.py.j2)
@@ -92,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "9a0e923bf6a0c60041fb33d4d1dd689feba6446cf9e5f741eef8221d504e91fd"
+INPUT_HASH = "03b9a6e42d788fd9c59b93ee4b5e870b49b13cea0e536e96677e8680d23e2516"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ec09403dce2742a288c5f361ab3b6e7452e9f15bf4405d89ecc5e75d4da0ca5f
+# vbi-generated: sha256=d0b00b8901a071b6c398b1528aba32f446cab6a1dacf4f351d08f208e275972b
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "ec09403dce2742a288c5f361ab3b6e7452e9f15bf4405d89ecc5e75d4da0ca5f"
+INPUT_HASH = "d0b00b8901a071b6c398b1528aba32f446cab6a1dacf4f351d08f208e275972b"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
@@ -1417,6 +1417,21 @@ _min = _select("<")
 
 
 @intrinsic
+def _beyond(typingctx, flags, value, limit):
+    """flags with 1.0 in every lane where not |value| <= limit (|value| > limit, or either
+    a NaN: an unordered comparison), lane by lane; the others as they were"""
+    def codegen(context, builder, sig, args):
+        flags, value, limit = args
+        fabs = cgutils.get_or_insert_function(builder.module,
+                                              ir.FunctionType(_VECTOR, [_VECTOR]),
+                                              f"llvm.fabs.v{LANES}f64")
+        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        return builder.select(outside, _vector(builder, numba.types.float64,
+                                               ir.Constant(ir.DoubleType(), 1.0)), flags)
+    return _LANES(flags, value, limit), codegen
+
+
+@intrinsic
 def _total(typingctx, v):
     """(v_0 + v_1) + (v_2 + v_3): the lanes added in a fixed order"""
     def codegen(context, builder, sig, args):
@@ -2286,6 +2301,11 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     qdd = numpy.zeros((npad, CASES))
     scale = numpy.zeros(npad)
     dscale = numpy.zeros(npad)
+    # limits[c, m] as row m, column c: one vector comparison per state entry and step
+    case_limits = numpy.empty((n, CASES))
+    for m in range(n):
+        for c in range(CASES):
+            case_limits[m, c] = limits[c, m]
     for j in range(n_modes):
         for c in range(CASES):
             omega2[j, c] = bridges[c, HEADER + j]
@@ -2816,22 +2836,22 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         velocity_3 = ((_load2(partial, 20, 0) + _load2(partial, 21, 0))
                           + (_load2(partial, 22, 0) + _load2(partial, 23, 0)))
 
-        bad = False
-        for c in range(CASES):
-            bad = bad | (not (abs(_lane(start_0, c)) <= limits[c, 0]))
-            bad = bad | (not (abs(_lane(start_rate_0, c)) <= limits[c, nq + 0]))
-            bad = bad | (not (abs(_lane(start_1, c)) <= limits[c, 1]))
-            bad = bad | (not (abs(_lane(start_rate_1, c)) <= limits[c, nq + 1]))
-            bad = bad | (not (abs(_lane(start_2, c)) <= limits[c, 2]))
-            bad = bad | (not (abs(_lane(start_rate_2, c)) <= limits[c, nq + 2]))
-            bad = bad | (not (abs(_lane(start_3, c)) <= limits[c, 3]))
-            bad = bad | (not (abs(_lane(start_rate_3, c)) <= limits[c, nq + 3]))
-            bad = bad | (not (abs(_lane(start_4, c)) <= limits[c, 4]))
-            bad = bad | (not (abs(_lane(start_rate_4, c)) <= limits[c, nq + 4]))
-            for j in range(n_modes):
-                bad = bad | (not (abs(xq[j, c]) <= limits[c, N_VEHICLE + j]))
-                bad = bad | (not (abs(xqd[j, c]) <= limits[c, nq + N_VEHICLE + j]))
-        if bad:
+        # 1.0 in the lane of a case with a state entry past its limit (or NaN)
+        beyond = _splat(0.0)
+        beyond = _beyond(beyond, start_0, _load2(case_limits, 0, 0))
+        beyond = _beyond(beyond, start_rate_0, _load2(case_limits, nq + 0, 0))
+        beyond = _beyond(beyond, start_1, _load2(case_limits, 1, 0))
+        beyond = _beyond(beyond, start_rate_1, _load2(case_limits, nq + 1, 0))
+        beyond = _beyond(beyond, start_2, _load2(case_limits, 2, 0))
+        beyond = _beyond(beyond, start_rate_2, _load2(case_limits, nq + 2, 0))
+        beyond = _beyond(beyond, start_3, _load2(case_limits, 3, 0))
+        beyond = _beyond(beyond, start_rate_3, _load2(case_limits, nq + 3, 0))
+        beyond = _beyond(beyond, start_4, _load2(case_limits, 4, 0))
+        beyond = _beyond(beyond, start_rate_4, _load2(case_limits, nq + 4, 0))
+        for j in range(n_modes):
+            beyond = _beyond(beyond, _load2(xq, j, 0), _load2(case_limits, N_VEHICLE + j, 0))
+            beyond = _beyond(beyond, _load2(xqd, j, 0), _load2(case_limits, nq + N_VEHICLE + j, 0))
+        if _total(beyond) != 0.0:
             return s + 1
         first, final = final, first
     return -1

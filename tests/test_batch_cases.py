@@ -77,6 +77,33 @@ def test_each_lane_is_the_single_case_kernel_bit_for_bit(four):
     assert len({bytes(states[:, lane::4]) for lane in range(4)}) == 4
 
 
+@pytest.mark.parametrize("bound", ["vehicle rate", "mode", "NaN"])
+def test_a_lane_past_its_limits_stops_the_call_where_the_single_case_kernel_stops(four,
+                                                                                  bound):
+    """The lanes kernel's limit check (one vector comparison per state entry, NaN counted
+    as beyond): with one lane's bound on a vehicle rate, a mode or NaN, it returns the step
+    that the single-case kernel returns for that lane (1 + the step after which the state
+    left its limits); the other lanes alone run to the end."""
+    kernel = four[0].kernel
+    time, state0, params, bridges, road, limits = _lanes_of(four)
+    n, nq, n_out = state0.shape[1], state0.shape[1] // 2, len(kernel.OUTPUT_NAMES)
+    entry = {"vehicle rate": nq, "mode": kernel.N_VEHICLE, "NaN": n - 1}[bound]
+    limits = limits.copy()
+    limits[1, entry] = np.nan if bound == "NaN" else 1e-9
+    steps = []
+    for lane in range(4):
+        one = (np.empty((time.size, n)), np.empty((time.size, nq)),
+               np.empty((time.size, n_out)))
+        steps.append(kernel.rk4_bonded(time, state0[lane], params[lane], bridges[lane],
+                                       np.ascontiguousarray(road[:, lane]), limits[lane],
+                                       *one))
+    assert steps[0] == steps[2] == steps[3] == -1 and steps[1] >= 1
+    together = (np.empty((time.size, 4 * n)), np.empty((time.size, 4 * nq)),
+                np.empty((time.size, 4 * n_out)))
+    assert kernel.rk4_bonded_cases(time, state0, params, bridges, road, limits,
+                                   *together) == steps[1]
+
+
 def test_metrics_of_one_call_are_each_case_alone_bit_for_bit(four):
     kernel = four[0].kernel
     packed = batch.pack(four)
