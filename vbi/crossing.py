@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import copy
 import math
+import threading
 
 import numpy as np
 
@@ -46,6 +47,7 @@ _STABILITY: dict = {}
 #: tables (a study's bridge axes on common roads)
 INITIAL_STATES_KEPT = 64
 _INITIAL_STATES: dict = {}
+_INITIAL_STATES_LOCK = threading.Lock()
 
 
 def _vehicle_alone_bridge(length: float) -> np.ndarray:
@@ -399,13 +401,15 @@ class Crossing:
         key = None if self.road_key is None else (
             self.kernel.__name__, self.derivative_from, self.params.tobytes(),
             self.bridge.length, self.road_key)
-        kept = recall(_INITIAL_STATES, key)
+        with _INITIAL_STATES_LOCK:  # a sweep's threads prepare cases side by side
+            kept = recall(_INITIAL_STATES, key)
         if kept is None:
             _, f = self.system_matrix(0.0, columns=0, n_modes=0,
                                       bridge=_vehicle_alone_bridge(self.bridge.length))
             kept = np.linalg.solve(self.rest_stiffness(), -f[nv:2 * nv])
             if key is not None:
-                keep(_INITIAL_STATES, key, kept, INITIAL_STATES_KEPT)
+                with _INITIAL_STATES_LOCK:
+                    keep(_INITIAL_STATES, key, kept, INITIAL_STATES_KEPT)
         state[:nv] = kept
         return state
 

@@ -8,12 +8,15 @@ from __future__ import annotations
 
 import math
 
+_MISSING = object()
+
 
 def recall(kept: dict, key, default=None):
     """kept[key], now the most recently used, or default when it is not kept."""
-    if key not in kept:
+    value = kept.pop(key, _MISSING)
+    if value is _MISSING:
         return default
-    value = kept[key] = kept.pop(key)
+    kept[key] = value
     return value
 
 
