@@ -1,4 +1,4 @@
-# vbi-generated: sha256=825d62101e75b7200a3bf0c68bb73aa423ff9e60a1ffb87be0cc9736f5bcac32
+# vbi-generated: sha256=57a1c0c881a6cb8f0f66d0bdd90f8e4c507119d369e1a1758d99a1198110b338
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "825d62101e75b7200a3bf0c68bb73aa423ff9e60a1ffb87be0cc9736f5bcac32"
+INPUT_HASH = "57a1c0c881a6cb8f0f66d0bdd90f8e4c507119d369e1a1758d99a1198110b338"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -1287,10 +1287,15 @@ def _lane(typingctx, v, i):
 def _abs(typingctx, v):
     """|v| lane by lane (llvm.fabs, as numba's abs of a float)"""
     def codegen(context, builder, sig, args):
-        fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        return builder.call(fabs, [args[0]])
+        return _fabs(builder, args[0])
     return _LANES(v), codegen
+
+
+def _fabs(builder, vector):
+    """llvm.fabs of a Lanes vector"""
+    fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
+                                          f"llvm.fabs.v{LANES}f64")
+    return builder.call(fabs, [vector])
 
 
 def _select(comparison):
@@ -1316,10 +1321,7 @@ def _beyond(typingctx, flags, value, limit):
     a NaN: an unordered comparison), lane by lane; the others as they were"""
     def codegen(context, builder, sig, args):
         flags, value, limit = args
-        fabs = cgutils.get_or_insert_function(builder.module,
-                                              ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        outside = builder.fcmp_unordered(">", _fabs(builder, value), limit)
         return builder.select(outside, _vector(builder, numba.types.float64,
                                                ir.Constant(ir.DoubleType(), 1.0)), flags)
     return _LANES(flags, value, limit), codegen

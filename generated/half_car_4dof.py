@@ -1,4 +1,4 @@
-# vbi-generated: sha256=91a10b825c3f14bcdbab48c4d9dc8f7222e72be8df4d979a2919781d1a075025
+# vbi-generated: sha256=47a3b1deb6aff673ecfd8e9656ade1e195dbd69cb38a5b7ec9d663cae6304f36
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "91a10b825c3f14bcdbab48c4d9dc8f7222e72be8df4d979a2919781d1a075025"
+INPUT_HASH = "47a3b1deb6aff673ecfd8e9656ade1e195dbd69cb38a5b7ec9d663cae6304f36"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2
@@ -1187,10 +1187,15 @@ def _lane(typingctx, v, i):
 def _abs(typingctx, v):
     """|v| lane by lane (llvm.fabs, as numba's abs of a float)"""
     def codegen(context, builder, sig, args):
-        fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        return builder.call(fabs, [args[0]])
+        return _fabs(builder, args[0])
     return _LANES(v), codegen
+
+
+def _fabs(builder, vector):
+    """llvm.fabs of a Lanes vector"""
+    fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
+                                          f"llvm.fabs.v{LANES}f64")
+    return builder.call(fabs, [vector])
 
 
 def _select(comparison):
@@ -1216,10 +1221,7 @@ def _beyond(typingctx, flags, value, limit):
     a NaN: an unordered comparison), lane by lane; the others as they were"""
     def codegen(context, builder, sig, args):
         flags, value, limit = args
-        fabs = cgutils.get_or_insert_function(builder.module,
-                                              ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        outside = builder.fcmp_unordered(">", _fabs(builder, value), limit)
         return builder.select(outside, _vector(builder, numba.types.float64,
                                                ir.Constant(ir.DoubleType(), 1.0)), flags)
     return _LANES(flags, value, limit), codegen

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=3afc16770306a6dd5240fbc43299fe821072e85b3caa1166045a814e089cb0d8
+# vbi-generated: sha256=38b824af599c9e0878fc313af37ee209be80296d30ea07d58f7cc61d3d330c7f
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "3afc16770306a6dd5240fbc43299fe821072e85b3caa1166045a814e089cb0d8"
+INPUT_HASH = "38b824af599c9e0878fc313af37ee209be80296d30ea07d58f7cc61d3d330c7f"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

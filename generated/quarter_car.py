@@ -1,4 +1,4 @@
-# vbi-generated: sha256=dee9f420683f1b32728e1fbfc63fd0c7b7e16e6c8e28f17beb7e08253f4190bd
+# vbi-generated: sha256=869867c5dc61dd6a4777df16476214c76b786c1596e1fb3ca88f6cf6591e4598
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "dee9f420683f1b32728e1fbfc63fd0c7b7e16e6c8e28f17beb7e08253f4190bd"
+INPUT_HASH = "869867c5dc61dd6a4777df16476214c76b786c1596e1fb3ca88f6cf6591e4598"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -1043,10 +1043,15 @@ def _lane(typingctx, v, i):
 def _abs(typingctx, v):
     """|v| lane by lane (llvm.fabs, as numba's abs of a float)"""
     def codegen(context, builder, sig, args):
-        fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        return builder.call(fabs, [args[0]])
+        return _fabs(builder, args[0])
     return _LANES(v), codegen
+
+
+def _fabs(builder, vector):
+    """llvm.fabs of a Lanes vector"""
+    fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
+                                          f"llvm.fabs.v{LANES}f64")
+    return builder.call(fabs, [vector])
 
 
 def _select(comparison):
@@ -1072,10 +1077,7 @@ def _beyond(typingctx, flags, value, limit):
     a NaN: an unordered comparison), lane by lane; the others as they were"""
     def codegen(context, builder, sig, args):
         flags, value, limit = args
-        fabs = cgutils.get_or_insert_function(builder.module,
-                                              ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        outside = builder.fcmp_unordered(">", _fabs(builder, value), limit)
         return builder.select(outside, _vector(builder, numba.types.float64,
                                                ir.Constant(ir.DoubleType(), 1.0)), flags)
     return _LANES(flags, value, limit), codegen

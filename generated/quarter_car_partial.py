@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c69da00bf006e7a2b189c25c32f09db4bfe9e0c5cc0762b0fd1d2d6578a224ab
+# vbi-generated: sha256=aa968abfa140f941b9b71a2388aee1bab53621460054eb91824534351b689245
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "c69da00bf006e7a2b189c25c32f09db4bfe9e0c5cc0762b0fd1d2d6578a224ab"
+INPUT_HASH = "aa968abfa140f941b9b71a2388aee1bab53621460054eb91824534351b689245"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -1038,10 +1038,15 @@ def _lane(typingctx, v, i):
 def _abs(typingctx, v):
     """|v| lane by lane (llvm.fabs, as numba's abs of a float)"""
     def codegen(context, builder, sig, args):
-        fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        return builder.call(fabs, [args[0]])
+        return _fabs(builder, args[0])
     return _LANES(v), codegen
+
+
+def _fabs(builder, vector):
+    """llvm.fabs of a Lanes vector"""
+    fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
+                                          f"llvm.fabs.v{LANES}f64")
+    return builder.call(fabs, [vector])
 
 
 def _select(comparison):
@@ -1067,10 +1072,7 @@ def _beyond(typingctx, flags, value, limit):
     a NaN: an unordered comparison), lane by lane; the others as they were"""
     def codegen(context, builder, sig, args):
         flags, value, limit = args
-        fabs = cgutils.get_or_insert_function(builder.module,
-                                              ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        outside = builder.fcmp_unordered(">", _fabs(builder, value), limit)
         return builder.select(outside, _vector(builder, numba.types.float64,
                                                ir.Constant(ir.DoubleType(), 1.0)), flags)
     return _LANES(flags, value, limit), codegen

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=77534c05f718009d697fff72e6935479140899f9c652685de0e665170d46ebc3
+# vbi-generated: sha256=bf13b11e4b72abebb34dd35e465e98d9473ff824b1a89792408b9cd792315089
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "77534c05f718009d697fff72e6935479140899f9c652685de0e665170d46ebc3"
+INPUT_HASH = "bf13b11e4b72abebb34dd35e465e98d9473ff824b1a89792408b9cd792315089"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -1004,10 +1004,15 @@ def _lane(typingctx, v, i):
 def _abs(typingctx, v):
     """|v| lane by lane (llvm.fabs, as numba's abs of a float)"""
     def codegen(context, builder, sig, args):
-        fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        return builder.call(fabs, [args[0]])
+        return _fabs(builder, args[0])
     return _LANES(v), codegen
+
+
+def _fabs(builder, vector):
+    """llvm.fabs of a Lanes vector"""
+    fabs = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VECTOR, [_VECTOR]),
+                                          f"llvm.fabs.v{LANES}f64")
+    return builder.call(fabs, [vector])
 
 
 def _select(comparison):
@@ -1033,10 +1038,7 @@ def _beyond(typingctx, flags, value, limit):
     a NaN: an unordered comparison), lane by lane; the others as they were"""
     def codegen(context, builder, sig, args):
         flags, value, limit = args
-        fabs = cgutils.get_or_insert_function(builder.module,
-                                              ir.FunctionType(_VECTOR, [_VECTOR]),
-                                              f"llvm.fabs.v{LANES}f64")
-        outside = builder.fcmp_unordered(">", builder.call(fabs, [value]), limit)
+        outside = builder.fcmp_unordered(">", _fabs(builder, value), limit)
         return builder.select(outside, _vector(builder, numba.types.float64,
                                                ir.Constant(ir.DoubleType(), 1.0)), flags)
     return _LANES(flags, value, limit), codegen

@@ -259,8 +259,7 @@ def _first_alike(keys, arrays) -> np.ndarray:
     for i, key in enumerate(keys):
         candidates = buckets.setdefault(key, [])
         for j in candidates:
-            if all(a is b or np.array_equal(a, b)
-                   for a, b in zip(arrays[i], arrays[j], strict=True)):
+            if all(np.array_equal(a, b) for a, b in zip(arrays[i], arrays[j], strict=True)):
                 first[i] = j
                 break
         else:
