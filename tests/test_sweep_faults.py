@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from vbi import road, study, sweep, sweep_cluster
+from vbi import road, study, sweep, sweep_cluster, sweep_parts
 from vbi.cli import main
 from vbi.crossing import Crossing
 from vbi.errors import InputError
@@ -180,27 +180,94 @@ def test_a_part_written_but_not_recorded_is_recomputed(reference, tmp_path, caps
     pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
 
 
-def test_a_part_altered_before_assembly_is_refused_and_resume_recomputes_it(
+def test_a_part_altered_before_it_is_read_back_is_refused_and_resume_recomputes_it(
         reference, tmp_path, capsys, monkeypatch):
+    """A resumed run reads its earlier chunks' parts back at their turn in the table: one
+    altered after the resume's audit (here: between the audit and chunk 2's turn) stops
+    the run, nothing is written, and the next --resume recomputes it."""
     _, table, _ = reference
-    path = write(tmp_path, "study.toml", STUDY)
-    out = tmp_path / "results.parquet"
-    original = Parts.write
+    path, out, parts = partial_run(tmp_path, chunks=(0, 1, 2, 3))
+    audit = Parts.audit
 
-    def write_then_alter(self, chunk, part):
-        rows = original(self, chunk, part)
-        if chunk == 5:
-            damage(self.path(chunk), "a_w x10")
-        return rows
+    def audit_then_alter(self, s):
+        todo = audit(self, s)
+        damage(self.path(2), "a_w x10")
+        return todo
 
-    monkeypatch.setattr(Parts, "write", write_then_alter)
-    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 2
+    monkeypatch.setattr(Parts, "audit", audit_then_alter)
+    assert main(["sweep", str(path), "--out", str(out), "--quiet", "--resume"]) == 2
     err = one_line(capsys.readouterr().err)
-    assert f"{Parts(out).path(5)} has sha256" in err and "rerun with --resume" in err
+    assert f"{parts.path(2)} has sha256" in err and "rerun with --resume" in err
     assert not out.exists() and not Path(f"{out}.json").exists()
+    assert not [p.name for p in tmp_path.iterdir() if ".vbi-tmp-" in p.name]
     monkeypatch.undo()
     assert main(["sweep", str(path), "--out", str(out), "--quiet", "--resume"]) == 0
+    assert "recomputing" not in capsys.readouterr().err  # forgotten when it was refused
     pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
+
+
+@pytest.mark.parametrize("suffix", [".parquet", ".csv"])
+def test_the_table_written_as_parts_come_in_is_the_one_read_back_from_the_parts(
+        tmp_path, suffix, monkeypatch):
+    """The same bytes, whether each part goes into the table from memory as it is written
+    (a run straight through), is read back from its file (a resumed run whose chunks are
+    all on disk), or comes out of order with nothing allowed to wait in memory (each part
+    read back at its turn); the sidecars name that sha256."""
+    path = write(tmp_path, "study.toml", STUDY)
+    s = sweep.part_files(study.load(path))
+    meta = provenance(s)
+    outs = [tmp_path / name / f"t{suffix}" for name in ("straight", "read_back", "shuffled")]
+    for out in outs:
+        out.parent.mkdir()
+    assert main(["sweep", str(path), "--out", str(outs[0]), "--quiet"]) == 0
+    parts = Parts(outs[1])  # every part on disk, as a run killed at its end leaves them
+    parts.start(meta)
+    for chunk in range(s.n_chunks):
+        parts.write(chunk, run_chunk(s, chunk, threads=1)[0])
+    parts.flush()
+    assert main(["sweep", str(path), "--out", str(outs[1]), "--quiet", "--resume"]) == 0
+    monkeypatch.setattr(sweep_parts, "PENDING_BYTES", 0)
+    parts = Parts(outs[2])
+    parts.start(meta)
+    assembly = sweep_parts.Assembly(parts, s, outs[2], meta, range(s.n_chunks))
+    order = [5, 0, 2, 1, 15, 3, 4, 9, 8, 6, 7, 10, 14, 11, 12, 13]
+    assert sorted(order) == list(range(s.n_chunks))
+    for k, chunk in enumerate(order):
+        assembly.add(chunk, parts.write(chunk, run_chunk(s, chunk, threads=1)[0]))
+        assert assembly.next == min(set(range(s.n_chunks)) - set(order[:k + 1]),
+                                    default=s.n_chunks)
+        assert not assembly.pending  # none may wait: the next is written, the rest read back
+    assert not outs[2].exists()  # in place only when finished
+    assert assembly.finish() == 48 and not parts.folder.exists()
+    digests = {hashlib.sha256(out.read_bytes()).hexdigest() for out in outs}
+    assert len(digests) == 1
+    assert {json.loads(Path(f"{out}.json").read_text())["table_sha256"] for out in outs} \
+        == digests
+
+
+def test_an_unfinished_table_is_removed_and_the_old_output_kept_when_a_run_stops(
+        reference, tmp_path, capsys, monkeypatch):
+    """The table is written beside the output while the run goes; a run that stops (here:
+    an error after three parts) removes it and leaves the output of an earlier run, and
+    its sidecar, as they were."""
+    path = write(tmp_path, "study.toml", STUDY)
+    out = tmp_path / "results.parquet"
+    out.write_bytes(b"an earlier table")
+    Path(f"{out}.json").write_text("{}")
+    original = Parts.write
+
+    def write_then_fail(self, chunk, part):
+        table = original(self, chunk, part)
+        if len(self.recorded()) == 3:
+            assert [p.name for p in tmp_path.iterdir() if ".vbi-tmp-" in p.name]
+            raise sweep.SimulationError("stopped here")
+        return table
+
+    monkeypatch.setattr(Parts, "write", write_then_fail)
+    assert main(["sweep", str(path), "--out", str(out), "--quiet", "--force"]) == 2
+    assert "stopped here" in one_line(capsys.readouterr().err)
+    assert out.read_bytes() == b"an earlier table" and Path(f"{out}.json").read_text() == "{}"
+    assert not [p.name for p in tmp_path.iterdir() if ".vbi-tmp-" in p.name]
 
 
 def test_manifest_records_each_parts_sha256_rows_and_the_shared_schema(tmp_path):
@@ -220,7 +287,6 @@ def test_the_manifest_is_rewritten_at_most_every_second_and_once_more_when_a_run
     """Rewriting it after every part was O(parts^2). Parts written within MANIFEST_SAVE_S
     of the last rewrite are recorded in memory only until the next rewrite or the flush;
     a run that stops on an error records every part it wrote (the flush in a finally)."""
-    from vbi import sweep_parts
 
     clock = [100.0]
     monkeypatch.setattr(sweep_parts.time, "monotonic", lambda: clock[0])

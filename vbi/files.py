@@ -131,31 +131,67 @@ def atomic_write(path, write, field: str, text: bool = False) -> Path:
     Mode from the umask (0666 & ~umask). Any error removes the temporary and leaves
     `path` as it was; an OSError (ENOSPC, EROFS, EACCES, ...) becomes one InputError
     naming `field` and the reason."""
-    path = Path(path)
-    tmp = temporary_name(path)
-    try:
-        tmp.unlink(missing_ok=True)  # a dead process of the same pid left it
-        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
-        with os.fdopen(fd, "wb") as raw:
-            if text:
-                with io.TextIOWrapper(raw, encoding="utf-8", newline="") as fh:
-                    write(fh)
-                    fh.flush()
-                    os.fsync(raw.fileno())
-            else:
-                write(raw)
-                raw.flush()
-                os.fsync(raw.fileno())
-        os.replace(tmp, path)
-    except OSError as e:
-        _discard(tmp)
-        raise InputError(f"{field}: cannot write {path}: {_reason(e)}; nothing was written"
-                         ) from None
-    except BaseException:
-        _discard(tmp)
-        raise
-    _fsync_folder(path.parent)
-    return path
+    file = AtomicFile(path, field, text)
+    file.run(write, file.fh)
+    return file.commit()
+
+
+class AtomicFile:
+    """`atomic_write` in steps, for an output written piece by piece (a sweep's table as
+    its parts come in): the temporary is opened here, `run(action, ...)` calls an action
+    that writes to `fh`, `commit()` fsyncs and renames it onto `path`; `discard()` (or
+    any error in `run` or `commit`, an OSError as one InputError naming the field)
+    removes it and leaves `path` as it was."""
+
+    def __init__(self, path, field: str, text: bool = False):
+        self.path, self.field = Path(path), field
+        self.tmp = temporary_name(self.path)
+        self.fh = self._raw = None
+        self.committed = False
+        self.run(self._open, text)
+
+    def _open(self, text: bool) -> None:
+        self.tmp.unlink(missing_ok=True)  # a dead process of the same pid left it
+        fd = os.open(self.tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+        self._raw = os.fdopen(fd, "wb")
+        self.fh = io.TextIOWrapper(self._raw, encoding="utf-8", newline="") if text \
+            else self._raw
+
+    def run(self, action, *args):
+        """action(*args); an error discards the temporary."""
+        try:
+            return action(*args)
+        except OSError as e:
+            self.discard()
+            raise InputError(f"{self.field}: cannot write {self.path}: {_reason(e)}; nothing "
+                             "was written") from None
+        except BaseException:
+            self.discard()
+            raise
+
+    def _close(self) -> None:
+        self.fh.flush()
+        os.fsync(self._raw.fileno())
+        self.fh.close()
+        self.fh = None
+        os.replace(self.tmp, self.path)
+
+    def commit(self) -> Path:
+        self.run(self._close)
+        self.committed = True
+        _fsync_folder(self.path.parent)
+        return self.path
+
+    def discard(self) -> None:
+        """Remove the temporary (nothing once committed)."""
+        if self.fh is not None:
+            try:
+                self.fh.close()
+            except OSError:
+                pass
+            self.fh = None
+        if not self.committed:
+            _discard(self.tmp)
 
 
 def atomic_write_text(path, text: str, field: str) -> Path:

@@ -16,7 +16,8 @@ and the parts of its last second (written, not yet recorded: they are recomputed
 `--resume` verifies the parts, recomputes any that is damaged, and runs the missing
 chunks of the same study with the same inputs and code; it reports a finished run as
 complete. The final table (a row per case: every axis value, then the metrics, column
-names with units) is assembled from the verified parts and renamed into place, with a
+names with units) is written in case order as the parts come in (those of a resumed
+run's earlier chunks read back and verified) and renamed into place at the end, with a
 sidecar `<out>.json` (and Parquet metadata "vbi") holding the study file, the inputs,
 the version and the hashes. Results depend on the case alone (seeds by case index),
 never on chunking, order or the number of workers.
@@ -49,7 +50,7 @@ import numpy as np
 from . import __version__, budget, kernels
 from . import study as study_module
 from .errors import InputError, SimulationError
-from .sweep_parts import OutputLock, Parts, finished, note
+from .sweep_parts import Assembly, OutputLock, Parts, finished, note
 
 COMMAND = "sweep"
 SUFFIXES = (".parquet", ".csv")
@@ -627,7 +628,9 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
                 todo = list(range(study.n_chunks))
             else:
                 todo = parts.audit(study)
-            _execute(args, study, parts, meta, todo, client, workers,
+            assembly = Assembly(parts, study, out, meta, todo)
+            cleanup.callback(assembly.discard)  # the unfinished table, if the run stops
+            _execute(args, study, parts, meta, assembly, todo, client, workers,
                      max(STALL_MIN_S, 20 * chunk_s), pool)
         except KeyboardInterrupt:
             sys.stderr.write(f"vbi: interrupted; {len(parts.recorded())} of {study.n_chunks} "
@@ -639,7 +642,7 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
                 from .sweep_cluster import close
 
                 close(client, cluster)
-        rows = parts.assemble(study, out, meta)
+        rows = assembly.finish()
         if not args.quiet:
             elapsed = time.perf_counter() - started
             print(f"wrote {out} ({rows} cases, {len(todo)} of {study.n_chunks} chunks run now, "
@@ -647,8 +650,10 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
         return 0
 
 
-def _execute(args, study, parts, meta, todo, client, workers, stall_s, pool) -> None:
-    """Run the chunks `todo` here or on the cluster, writing each part as it finishes."""
+def _execute(args, study, parts, meta, assembly, todo, client, workers, stall_s,
+             pool) -> None:
+    """Run the chunks `todo` here or on the cluster, writing each part as it finishes (its
+    file, and the table at its turn)."""
     from tqdm import tqdm
 
     remaining = set(todo)
@@ -663,7 +668,9 @@ def _execute(args, study, parts, meta, todo, client, workers, stall_s, pool) -> 
                                   f"(kernels {meta['kernels']}, vbi sources "
                                   f"{meta['vbi_sources_sha256']}): install the same vbi "
                                   "everywhere")
-        bar.update(parts.write(chunk, part))
+        table = parts.write(chunk, part)
+        assembly.add(chunk, table)
+        bar.update(table.num_rows)
 
     try:
         if client is None:

@@ -12,11 +12,12 @@
   trusted only if its bytes have the recorded sha256, its schema is the manifest's and
   it holds exactly its chunk's cases (`verify`): on --resume a part that fails is reported
   in one line and recomputed, and assembly refuses one.
-- `assemble` streams the verified parts, in case order, into the final table (Parquet
-  or CSV), so memory holds one part at a time; the output is renamed into place, then
-  the sidecar `<out>.json` (its metadata plus the table's sha256) is written, then the
-  parts folder is removed. `finished` tells whether an output is the complete table of
-  a study (its sidecar matches and the table has the sha256 the sidecar names).
+- `Assembly` writes the final table (Parquet or CSV) while the run goes, the parts in case
+  order, so memory holds a row group and the parts that came early; the output is
+  renamed into place at the end, then the sidecar `<out>.json` (its metadata plus the
+  table's sha256) is written, then the parts folder is removed. `finished` tells whether
+  an output is the complete table of a study (its sidecar matches and the table has the
+  sha256 the sidecar names).
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InputError, SimulationError
-from .files import atomic_write, atomic_write_text
+from .files import AtomicFile, atomic_write, atomic_write_text
 
 #: keys of the manifest that a partial run must share with the study it resumes
 RUN_KEYS = ("study_sha256", "inputs", "vbi_version", "vbi_sources_sha256", "kernels",
@@ -52,6 +53,9 @@ ROW_GROUP_ROWS = 65536
 #: O(parts^2), 4 ms of CPU a part at 2000 parts and 17 at 10 000 (MAX_PARTS); a kill loses the
 #: record of the last second's parts at most, which --resume recomputes
 MANIFEST_SAVE_S = 1.0
+#: bytes of parts that may wait in memory for their turn in the table (`Assembly`); a
+#: part beyond them is read back from its file at its turn
+PENDING_BYTES = 64 * 1024**2
 
 
 def note(message: str) -> None:
@@ -200,12 +204,13 @@ class Parts:
     def recorded(self) -> set[int]:
         return {int(c) for c in (self.manifest or {}).get("parts", {})}
 
-    def write(self, chunk: int, part) -> int:
+    def write(self, chunk: int, part):
         """Write a chunk's table part ({column: values}, or a DataFrame) atomically, then
         record its sha256 and row count (and, for the first part, the schema all parts
         share) in the manifest, rewritten if MANIFEST_SAVE_S have passed since the last;
-        the number of rows. The columns become an Arrow table directly (pandas'
-        to_parquet converted them one by one: 4.5 ms against 1.5 for a part of 250 cases)."""
+        the part as an Arrow table (for `Assembly.add`). The columns become an Arrow table
+        directly (pandas' to_parquet converted them one by one: 4.5 ms against 1.5 for a
+        part of 250 cases)."""
         import pyarrow as pa
         import pyarrow.parquet as pq
 
@@ -226,7 +231,7 @@ class Parts:
         self._unsaved = True
         if time.monotonic() - self._saved_at >= MANIFEST_SAVE_S:
             self._save()
-        return table.num_rows
+        return table
 
     def verify(self, chunk: int, cases: range):
         """(Arrow table, None) of a part that is exactly as recorded, or (None, what is
@@ -294,56 +299,111 @@ class Parts:
         self._save()
         self.path(chunk).unlink(missing_ok=True)
 
-    # the final table
-    def assemble(self, study, out: Path, meta: dict) -> int:
-        """Stream the verified parts, in case order, into `out`, then write the sidecar
-        `<out>.json` and remove the parts; the number of rows. A part that fails
-        verification stops the assembly (nothing is written) and is forgotten, so that
-        --resume recomputes it."""
+
+
+class Assembly:
+    """The final table, written while the run goes: each chunk's part in case order
+    into the temporary beside `out` (files.AtomicFile), the parts of this run from
+    memory as they are written (`add`), those of a resumed run's earlier chunks read back
+    and verified at their turn; `finish` renames it into place, then writes the sidecar
+    `<out>.json` (its metadata plus the table's sha256) and removes the parts folder.
+
+    So the end of a sweep costs the last row group and the renames, not a second pass
+    over every part (23 s of the million's 11 minutes, in the sweep's own process while
+    the workers had stopped). Parts that come in out of order wait in memory up to
+    PENDING_BYTES, later ones are read back from disk at their turn (memory stays flat);
+    Parquet rows are gathered into row groups of at least ROW_GROUP_ROWS. A part read
+    back that fails verification stops the run (nothing is written) and is forgotten, so
+    that --resume recomputes it. An error or interrupt anywhere leaves `out` as it was:
+    `discard` (the sweep's cleanup) removes the temporary."""
+
+    def __init__(self, parts: Parts, study, out: Path, meta: dict, todo):
+        self.parts, self.study, self.out, self.meta = parts, study, Path(out), dict(meta)
+        self.coming = set(todo)  # chunks this run computes, not yet added
+        self.pending: dict = {}  # chunk -> its part (Arrow table), added before its turn
+        self.pending_bytes = 0
+        self.next = 0  # the next chunk to write
+        self.writer, self.gathered, self.gathered_rows = None, [], 0
+        self.csv = self.out.suffix == ".csv"
+        self.file = AtomicFile(self.out, "--out", text=self.csv)
+
+    def add(self, chunk: int, table) -> None:
+        """Chunk `chunk`'s part, just written to its file: written to the table at its
+        turn (now, or kept until then, or read back then if too much is waiting)."""
+        self.coming.discard(chunk)
+        if chunk == self.next or self.pending_bytes + table.nbytes <= PENDING_BYTES:
+            self.pending[chunk] = table
+            self.pending_bytes += table.nbytes
+        self._advance()
+
+    def _advance(self) -> None:
+        """Write every chunk from `next` on that is done, in order."""
+        last = self.study.n_chunks - 1
+        while self.next <= last and self.next not in self.coming:
+            table = self.pending.pop(self.next, None)
+            if table is None:
+                table = self._read_back(self.next)
+            else:
+                self.pending_bytes -= table.nbytes
+            self.file.run(self._append, table, self.next == last)
+            self.next += 1
+
+    def _read_back(self, chunk: int):
+        table, problem = self.parts.verify(chunk, self.study.chunk_cases(chunk))
+        if problem:
+            self.discard()
+            self.parts.forget(chunk)
+            raise SimulationError(f"{self.parts.path(chunk)} {problem}; nothing was "
+                                  "assembled: rerun with --resume to recompute it")
+        return table
+
+    def _append(self, table, last: bool) -> None:
+        if self.csv:
+            table.to_pandas().to_csv(self.file.fh, index=False, header=self.next == 0)
+            return
+        import pyarrow as pa
         import pyarrow.parquet as pq
 
-        meta = dict(meta, columns=[name for name, _ in self.manifest["schema"]])
-        sidecar = Path(f"{out}.json")
+        if self.writer is None:
+            self.meta["columns"] = [name for name, _ in self.parts.manifest["schema"]]
+            schema = table.schema.with_metadata(
+                {**(table.schema.metadata or {}), b"vbi": json.dumps(self.meta).encode()})
+            self.writer = pq.ParquetWriter(self.file.fh, schema)
+        self.gathered.append(table)
+        self.gathered_rows += table.num_rows
+        if self.gathered_rows >= ROW_GROUP_ROWS or last:
+            self.writer.write_table(pa.concat_tables(self.gathered))  # one row group
+            self.gathered, self.gathered_rows = [], 0
+        if last:
+            self.writer.close()
+            self.writer = None
 
-        def tables():
-            for chunk in range(study.n_chunks):
-                table, problem = self.verify(chunk, study.chunk_cases(chunk))
-                if problem:
-                    self.forget(chunk)
-                    raise SimulationError(f"{self.path(chunk)} {problem}; nothing was "
-                                          "assembled: rerun with --resume to recompute it")
-                yield table
-
-        def write_parquet(fh):
-            import pyarrow as pa
-
-            writer, gathered, rows = None, [], 0
-            try:
-                for k, table in enumerate(tables()):
-                    if writer is None:
-                        schema = table.schema.with_metadata(
-                            {**(table.schema.metadata or {}), b"vbi": json.dumps(meta).encode()})
-                        writer = pq.ParquetWriter(fh, schema)
-                    gathered.append(table)
-                    rows += table.num_rows
-                    if rows >= ROW_GROUP_ROWS or k == study.n_chunks - 1:
-                        writer.write_table(pa.concat_tables(gathered))  # one row group
-                        gathered, rows = [], 0
-            finally:
-                if writer is not None:
-                    writer.close()
-
-        def write_csv(fh):
-            for k, table in enumerate(tables()):
-                table.to_pandas().to_csv(fh, index=False, header=k == 0)
-
+    def finish(self) -> int:
+        """Rename the table into place (every chunk written), write the sidecar, remove
+        the parts; the number of rows."""
+        self._advance()
+        if self.next < self.study.n_chunks:
+            raise SimulationError(f"chunks {sorted(self.coming)[:5]} of {self.study.n_chunks} "
+                                  "never came back; the parts written so far are kept: "
+                                  "continue with --resume")
+        self.meta.setdefault("columns", [name for name, _ in self.parts.manifest["schema"]])
+        sidecar = Path(f"{self.out}.json")
         sidecar.unlink(missing_ok=True)  # a sidecar names the table only once it is in place
-        atomic_write(out, write_csv if out.suffix == ".csv" else write_parquet, "--out",
-                     text=out.suffix == ".csv")
-        meta["table_sha256"] = sha256_of(out)
-        atomic_write_text(sidecar, json.dumps(meta, indent=1), "--out")
-        shutil.rmtree(self.folder, ignore_errors=True)
-        return study.n_cases
+        self.file.commit()
+        self.meta["table_sha256"] = sha256_of(self.out)
+        atomic_write_text(sidecar, json.dumps(self.meta, indent=1), "--out")
+        shutil.rmtree(self.parts.folder, ignore_errors=True)
+        return self.study.n_cases
+
+    def discard(self) -> None:
+        """Remove the unfinished table (nothing once it is in place)."""
+        if self.writer is not None:
+            try:
+                self.writer.close()
+            except Exception:  # noqa: BLE001 - the file is removed either way
+                pass
+            self.writer = None
+        self.file.discard()
 
 
 def _is_schema(schema) -> bool:
