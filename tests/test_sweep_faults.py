@@ -237,6 +237,9 @@ def test_the_table_written_as_parts_come_in_is_the_one_read_back_from_the_parts(
         assert assembly.next == min(set(range(s.n_chunks)) - set(order[:k + 1]),
                                     default=s.n_chunks)
         assert not assembly.pending  # none may wait: the next is written, the rest read back
+    monkeypatch.setattr(sweep_parts, "PENDING_BYTES", 1 << 30)
+    assembly.add(5, parts.write(5, run_chunk(s, 5, threads=1)[0]))  # one that comes twice
+    assert not assembly.pending and assembly.next == s.n_chunks
     assert not outs[2].exists()  # in place only when finished
     assert assembly.finish() == 48 and not parts.folder.exists()
     digests = {hashlib.sha256(out.read_bytes()).hexdigest() for out in outs}

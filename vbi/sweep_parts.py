@@ -331,6 +331,8 @@ class Assembly:
         """Chunk `chunk`'s part, just written to its file: written to the table at its
         turn (now, or kept until then, or read back then if too much is waiting)."""
         self.coming.discard(chunk)
+        if chunk < self.next or chunk in self.pending:  # a chunk that came twice
+            return
         if chunk == self.next or self.pending_bytes + table.nbytes <= PENDING_BYTES:
             self.pending[chunk] = table
             self.pending_bytes += table.nbytes
