@@ -300,7 +300,6 @@ class Parts:
         self.path(chunk).unlink(missing_ok=True)
 
 
-
 class Assembly:
     """The final table, written while the run goes: each chunk's part in case order
     into the temporary beside `out` (files.AtomicFile), the parts of this run from
