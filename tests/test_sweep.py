@@ -178,9 +178,12 @@ def test_sweep_killed_midway_resumes_to_the_uninterrupted_table(tmp_path):
     finished = parts.done()
     assert 0 < len(finished) < 40 and not out.exists()
     assert Path(f"{out}.lock").exists()  # left by the killed sweep; the OS released its lock
+    unfinished = out.parent / f".{out.name}.vbi-tmp-{sweep.pid}"
+    assert unfinished.is_file()  # its table, written as the parts came in
     # a plain rerun neither overwrites nor resumes silently
     assert main(["sweep", str(study_file), "--out", str(out), "--quiet"]) == 2
     assert main(["sweep", str(study_file), "--out", str(out), "--quiet", "--resume"]) == 0
+    assert not unfinished.exists()  # a dead process's temporary, removed by the next run
     assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
     pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
                                   check_exact=True)

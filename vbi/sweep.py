@@ -531,6 +531,9 @@ def _check_output(args, study) -> Path:
         raise InputError(f"--out: folder {out.parent} does not exist; create it first")
     if out.is_dir():
         raise InputError(f"--out: {out} is a folder; give a file name")
+    from .files import clean_stale_temporaries
+
+    clean_stale_temporaries(out.parent)  # e.g. the unfinished table of a killed sweep
     return out
 
 
