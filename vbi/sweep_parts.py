@@ -314,7 +314,8 @@ class Assembly:
     Parquet rows are gathered into row groups of at least ROW_GROUP_ROWS. A part read
     back that fails verification stops the run (nothing is written) and is forgotten, so
     that --resume recomputes it. An error or interrupt anywhere leaves `out` as it was:
-    `discard` (the sweep's cleanup) removes the temporary."""
+    `discard` (the sweep's cleanup) removes the temporary; a kill leaves it, and the next
+    sweep to that folder removes it (files.clean_stale_temporaries)."""
 
     def __init__(self, parts: Parts, study, out: Path, meta: dict, todo):
         self.parts, self.study, self.out, self.meta = parts, study, Path(out), dict(meta)
