@@ -934,3 +934,21 @@ def test_a_large_grid_is_validated_at_its_corners_and_an_even_sample(tmp_path):
     ok = study.parse("[axes]\nbridge.EI = {start = 4e9, stop = 4e11, num = 50}\n"
                      "vehicle.speed_kmh = {start = 36, stop = 72, num = 40}\n")
     assert sweep.validate(ok, 1, limit=8).validated == 8
+
+
+def test_an_output_that_could_not_be_written_is_refused_before_any_work(tmp_path, capsys):
+    """--out is checked as every writing command's output (files.check_writable): a FIFO
+    or a folder is refused in one line, and nothing is started (no lock, no parts)."""
+    path = write(tmp_path, "study.toml", STUDY)
+    fifo = tmp_path / "results.parquet"
+    os.mkfifo(fifo)
+    assert main(["sweep", str(path), "--out", str(fifo), "--quiet"]) == 2
+    assert "exists and is not a regular file (a FIFO, device or socket)" in one_line(
+        capsys.readouterr().err)
+    folder = tmp_path / "folder.parquet"
+    folder.mkdir()
+    assert main(["sweep", str(path), "--out", str(folder), "--quiet"]) == 2
+    assert f"--out: {folder} is an existing folder; allowed: a file name" in one_line(
+        capsys.readouterr().err)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["folder.parquet", "results.parquet",
+                                                         "study.toml"]

@@ -50,6 +50,7 @@ import numpy as np
 from . import __version__, budget, kernels
 from . import study as study_module
 from .errors import InputError, SimulationError
+from .files import check_writable
 from .sweep_parts import Assembly, OutputLock, Parts, finished, note
 
 COMMAND = "sweep"
@@ -525,16 +526,9 @@ def provenance(study) -> dict:
 
 def _check_output(args, study) -> Path:
     out = args.out or Path(Path(study.path).stem + ".parquet")
-    if out.suffix not in SUFFIXES:
-        raise InputError(f"--out: {out} must end in {' or '.join(SUFFIXES)}")
-    if not out.parent.is_dir():
-        raise InputError(f"--out: folder {out.parent} does not exist; create it first")
-    if out.is_dir():
-        raise InputError(f"--out: {out} is a folder; give a file name")
-    from .files import clean_stale_temporaries
-
-    clean_stale_temporaries(out.parent)  # e.g. the unfinished table of a killed sweep
-    return out
+    # the checks of every writing command, and the stale temporaries of dead processes
+    # removed (e.g. the unfinished table of a killed sweep)
+    return check_writable(out, "--out", SUFFIXES)
 
 
 def _check_arguments(args) -> None:

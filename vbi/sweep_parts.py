@@ -367,7 +367,7 @@ class Assembly:
         import pyarrow.parquet as pq
 
         if self.writer is None:
-            self.meta["columns"] = [name for name, _ in self.parts.manifest["schema"]]
+            self._name_columns()
             schema = table.schema.with_metadata(
                 {**(table.schema.metadata or {}), b"vbi": json.dumps(self.meta).encode()})
             self.writer = pq.ParquetWriter(self.file.fh, schema)
@@ -380,6 +380,10 @@ class Assembly:
             self.writer.close()
             self.writer = None
 
+    def _name_columns(self) -> None:
+        """The metadata's "columns": the parts' (the manifest's schema, set by the first)."""
+        self.meta["columns"] = [name for name, _ in self.parts.manifest["schema"]]
+
     def finish(self) -> int:
         """Rename the table into place (every chunk written), write the sidecar, remove
         the parts; the number of rows."""
@@ -388,7 +392,7 @@ class Assembly:
             raise SimulationError(f"chunks {sorted(self.coming)[:5]} of {self.study.n_chunks} "
                                   "never came back; the parts written so far are kept: "
                                   "continue with --resume")
-        self.meta.setdefault("columns", [name for name, _ in self.parts.manifest["schema"]])
+        self._name_columns()
         sidecar = Path(f"{self.out}.json")
         sidecar.unlink(missing_ok=True)  # a sidecar names the table only once it is in place
         self.file.commit()
