@@ -94,14 +94,15 @@ def last_line(text: str) -> str:
 
 def clear_caches():
     """Forget what vbi keeps in the process between crossings (the bridges built from a
-    [bridge] section and their highest sine frequency, the stability verdicts, the ISO 8608
-    amplitudes and phases, the road FFT's twiddle table, the road tables kept for common
-    roads, a model's parameter fields), so that a timed crossing pays what the first one of a
-    `vbi simulate` pays."""
+    [bridge] section, their parsed layout and highest sine frequency, the stability
+    verdicts, the ISO 8608 amplitudes and phases, the road FFT's twiddle table, the road
+    tables kept for common roads, a model's parameter fields), so that a timed crossing pays
+    what the first one of a `vbi simulate` pays."""
     from vbi import params
     from vbi.bridge import config
 
     config._build.cache_clear()
+    config._layout.cache_clear()
     config._sine_frequency_limit.cache_clear()
     crossing_module._STABILITY.clear()
     road_module._iso8608_amplitudes.cache_clear()

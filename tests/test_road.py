@@ -632,3 +632,22 @@ def test_table_keys_are_equal_exactly_when_shared_tables_are():
     assert key(seed=1, contact_length=0.2) != key(seed=1)
     assert key(**{"class": "smooth"}) is None
     assert road.table_key(road_section(seed=1), 0.0, 50.0) != key(seed=1)
+
+
+@pytest.mark.parametrize("n", [
+    0.011 + (2.83 - 0.011) / 1000 * np.arange(1000),  # the ISO band's harmonics
+    np.array([0.5, 1.0]),
+    np.array([0.1, 0.2, 0.3 + 3e-11, 0.4]),  # a step 3e-10 off: within 1e-9 relative
+    np.array([0.1, 0.2, 0.3 + 3e-10, 0.4]),  # 3e-9 off: not even
+    np.array([0.4, 0.3, 0.2]),  # decreasing
+    np.array([0.2, 0.2, 0.2]),  # zero step
+    np.array([1.0]),
+    np.array([1e-4, 1e-4 + 1e-12, 1e-4 + 2e-12]),
+])
+def test_evenly_spaced_is_allclose_of_the_steps(n):
+    """Harmonics.evenly_spaced (which decides the FFT path) is numpy's allclose of the steps
+    to the first (rtol 1e-9) with a positive first step, computed without allclose."""
+    step = np.diff(n)
+    expected = len(n) >= 2 and bool(np.allclose(step, step[0], rtol=1e-9, atol=0)
+                                    and step[0] > 0)
+    assert road.Harmonics(n, np.ones_like(n), np.zeros_like(n)).evenly_spaced() is expected

@@ -82,10 +82,13 @@ def memory_budget() -> tuple[int, str]:
     return available_memory(), "available memory; override with --max-memory"
 
 
-def check_memory(field: str, estimate: float, what: str) -> None:
-    """InputError if `estimate` bytes exceed the memory budget, naming the field."""
+def check_memory(field, estimate: float, what) -> None:
+    """InputError if `estimate` bytes exceed the memory budget, naming the field. `field`
+    and `what` are texts, or functions that give them (made only for the error: a crossing
+    checks several sizes)."""
     budget, source = memory_budget()
     if estimate > budget:
+        field, what = (text() if callable(text) else text for text in (field, what))
         raise InputError(f"{field}: {what} would need about {format_bytes(estimate)}; the "
                          f"memory budget is {format_bytes(budget)} ({source})")
 

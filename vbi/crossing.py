@@ -141,7 +141,8 @@ class Crossing:
         L = self.bridge.length
         v = scenario.vehicle
         values = scenario_values(scenario, 0.0)
-        offsets = [self.kernel.contact_position(0.0, parameter_array(self.kernel, values), k)
+        at_zero = parameter_array(self.kernel, values)  # u0 = 0: the contacts' offsets
+        offsets = [self.kernel.contact_position(0.0, at_zero, k)
                    for k in range(self.kernel.N_CONTACTS)]
         values["u0"] = -scenario.run.approach - max(offsets)  # front contact at -approach
         self.params = parameter_array(self.kernel, values)
@@ -200,14 +201,20 @@ class Crossing:
         steps = self.t_end / s.run.dt + 2 * (self.kernel.N_CONTACTS + 1)
         entries = 3 * (self.kernel.N_VEHICLE + self.n_modes) + len(self.kernel.OUTPUT_NAMES) \
             + 7 * len(self.output_x) + self.kernel.N_CONTACTS + 3 if histories else 1
-        what = (f"{steps:.3g} steps of {entries} columns ({self.t_end:.4g} s of "
-                f"{self.bridge.length + s.run.approach + s.run.run_out:.4g} m at "
-                f"{s.vehicle.speed_kmh:g} km/h, run.dt = {s.run.dt:g} s)")
-        # name the field that makes the run long: the one furthest from the paper's
-        factors = {"run.dt": 1e-3 / s.run.dt, "vehicle.speed_kmh": 72.0 / s.vehicle.speed_kmh,
-                   "run.approach": s.run.approach / 100.0, "run.run_out": s.run.run_out / 100.0,
-                   "bridge.L": self.bridge.length / 100.0}
-        field = max(factors, key=factors.get)
+
+        def what():
+            return (f"{steps:.3g} steps of {entries} columns ({self.t_end:.4g} s of "
+                    f"{self.bridge.length + s.run.approach + s.run.run_out:.4g} m at "
+                    f"{s.vehicle.speed_kmh:g} km/h, run.dt = {s.run.dt:g} s)")
+
+        def field():  # the field that makes the run long: the one furthest from the paper's
+            factors = {"run.dt": 1e-3 / s.run.dt,
+                       "vehicle.speed_kmh": 72.0 / s.vehicle.speed_kmh,
+                       "run.approach": s.run.approach / 100.0,
+                       "run.run_out": s.run.run_out / 100.0,
+                       "bridge.L": self.bridge.length / 100.0}
+            return max(factors, key=factors.get)
+
         budget.check_memory(field, steps * entries * BYTES_PER_ENTRY, what)
 
     def _check_road_resolution(self):

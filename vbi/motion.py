@@ -38,10 +38,20 @@ def crossing_events(u0: float, v: float, a: float, offsets, L: float, t_end: flo
 
 
 def step_grid(nodes, dt: float) -> np.ndarray:
-    """Steps of at most dt between consecutive nodes, equal within each segment."""
+    """Steps of at most dt between consecutive nodes, equal within each segment: each
+    segment's instants start + k (end - start) / steps, k < steps, as np.linspace makes
+    them (bit for bit: tests/test_motion.py), then the last node."""
     pieces = []
     for start, end in zip(nodes[:-1], nodes[1:], strict=True):
         steps = max(1, math.ceil((end - start) / dt - 1e-9))
-        pieces.append(np.linspace(start, end, steps + 1)[:-1])
-    pieces.append(np.array([nodes[-1]]))
+        step = (end - start) / steps
+        k = np.arange(steps, dtype=float)
+        if step == 0:  # a subnormal delta, as np.linspace treats it
+            k /= steps
+            k *= end - start
+        else:
+            k *= step
+        k += start
+        pieces.append(k)
+    pieces.append(np.array([nodes[-1]], dtype=float))
     return np.concatenate(pieces)

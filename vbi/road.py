@@ -114,8 +114,9 @@ class Harmonics:
         """n_i = n_1 + (i - 1) dn with dn > 0 (to 1e-9): the FFT path applies."""
         if "_evenly_spaced" not in self.__dict__:  # frozen: cache in the instance dict
             step = np.diff(self.n)
-            even = len(self) >= 2 and bool(np.allclose(step, step[0], rtol=1e-9, atol=0)
-                                           and step[0] > 0)
+            # np.allclose(step, step[0], rtol=1e-9, atol=0) without its temporaries
+            even = len(self) >= 2 and bool(step[0] > 0 and np.all(
+                np.abs(step - step[0]) <= 1e-9 * step[0]))
             self.__dict__["_evenly_spaced"] = even
         return self.__dict__["_evenly_spaced"]
 
@@ -603,10 +604,10 @@ def profile_on_grid(harmonics: Harmonics, x0: float, dx: float, count: int,
     if len(harmonics) == 0 or not np.any(harmonics.amplitude):
         return np.zeros(count), np.zeros(count)
     kind, size = _grid_plan(harmonics, dx, count)
-    check_memory(field_name, grid_bytes(harmonics, dx, count),
-                 f"{len(harmonics):.4g} road harmonics on {count:.4g} points at {dx:.3g} m "
-                 f"({'direct sum' if kind == 'direct' else f'{kind} of size {size}'}; "
-                 "set by road.N, road.n_min, road.n_max and the crossing's length)")
+    check_memory(field_name, grid_bytes(harmonics, dx, count), lambda: (
+        f"{len(harmonics):.4g} road harmonics on {count:.4g} points at {dx:.3g} m "
+        f"({'direct sum' if kind == 'direct' else f'{kind} of size {size}'}; "
+        "set by road.N, road.n_min, road.n_max and the crossing's length)"))
     if kind == "direct":
         x = x0 + dx * np.arange(count)
         return harmonics.profile(x), harmonics.slope(x)
@@ -836,9 +837,9 @@ def check_table_size(x_start, x_end, h) -> float:
         raise InputError(f"road: a road table over x = {x_start:g} to {x_end:g} m at "
                          f"{h:g} m spacing is not finite; allowed: a finite crossing "
                          "(bridge.L, run.approach, run.run_out) and road band (road.n_max)")
-    check_memory("road", TABLE_BYTES_PER_POINT * points,
-                 f"a road table of {points:.3g} points (x = {x_start:g} to {x_end:g} m at "
-                 f"{h:.3g} m, set by bridge.L, run.approach, run.run_out and road.n_max)")
+    check_memory("road", TABLE_BYTES_PER_POINT * points, lambda: (
+        f"a road table of {points:.3g} points (x = {x_start:g} to {x_end:g} m at {h:.3g} m, "
+        "set by bridge.L, run.approach, run.run_out and road.n_max)"))
     return points
 
 

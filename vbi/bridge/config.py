@@ -67,10 +67,9 @@ def _sine_frequency_limit(key: tuple) -> float | None:
     share it)."""
     v = dict(key)
     try:
-        spans, length = _spans(v)
-        sections = _sections(v, length)
-        plain = (len(spans) == 1 and all(s.kind == "pinned" for s in _supports(v, spans))
-                 and not _springs(v, length) and sections.is_uniform)
+        spans, length, supports, sections, springs = _layout(key)
+        plain = (len(spans) == 1 and all(s.kind == "pinned" for s in supports)
+                 and not springs and sections.is_uniform)
     except InputError:
         return None  # reported when the bridge is built
     n = v["modes"]
@@ -190,12 +189,20 @@ def _count(name, value):
 
 
 @functools.lru_cache(maxsize=64)
-def _build(key: tuple) -> ModalBridge:
+def _layout(key: tuple) -> tuple:
+    """(spans, length, supports, sections, springs) of a checked section key, each field
+    checked (InputError naming it): what the step check before the build
+    (`_sine_frequency_limit`) and the build itself read, parsed once per key."""
     v = dict(key)
     spans, length = _spans(v)
-    supports = _supports(v, spans)
-    sections = _sections(v, length)
-    springs = _springs(v, length)
+    return (tuple(spans), length, tuple(_supports(v, spans)), _sections(v, length),
+            tuple(_springs(v, length)))
+
+
+@functools.lru_cache(maxsize=64)
+def _build(key: tuple) -> ModalBridge:
+    v = dict(key)
+    spans, length, supports, sections, springs = _layout(key)
     n = v["modes"]
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise InputError(f"bridge.modes: {n!r} is not allowed; it must be an integer >= 1")
