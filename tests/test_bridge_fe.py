@@ -112,6 +112,56 @@ def test_dense_and_sparse_eigensolvers_give_the_same_modes(monkeypatch):
             assert np.abs(a - b).max() <= 1e-9 * np.abs(b).max()
 
 
+def test_the_sparse_eigensolve_has_the_dense_modes_at_1280_dofs():
+    """The automatic mesh of 64 modes (640 elements, 1280 free DOFs: ARPACK shift-invert,
+    its K^-1 by banded Cholesky) against dense eigh of the same matrices: the
+    mass-normalised signed shapes to 1e-9 of their largest value (2.7e-10 measured; eigsh's
+    default sparse LU in that place gave 1.0e-8 at mode 2), and omega, each shape's Rayleigh
+    quotient (BeamModel.modes), to 1e-12 of the dense shapes' quotient."""
+    import scipy.linalg
+
+    model = bridge(method="fe", modes=64).model
+    free = model.free_dofs()
+    assert free.size == 1280
+    omega, shapes, _ = model.modes(64)
+    kept = np.ix_(free, free)
+    M, K = model.mass(dense=True)[kept], model.stiffness(dense=True)[kept]
+    # as the small models are solved: M phi = (1 / omega^2) K phi, the largest 1 / omega^2
+    # (K's rounding spoils the lowest modes of K phi = omega^2 M phi: 1.3e-9 at mode 1)
+    _, vectors = scipy.linalg.eigh(M, K, subset_by_index=[free.size - 64, free.size - 1])
+    full = np.zeros((2 * model.nodes.size, 64))
+    full[free] = vectors[:, ::-1] / np.sqrt(np.einsum("ij,ij->j", vectors, M @ vectors))[::-1]
+    dense, dense_slopes = full[0::2], full[1::2]
+    first = np.argmax(np.abs(dense) >= 0.5 * np.abs(dense).max(axis=0), axis=0)
+    sign = np.sign(dense[first, np.arange(64)])
+    dense, dense_slopes = dense * sign, dense_slopes * sign
+    assert (np.abs(shapes - dense).max(axis=0) <= 1e-9 * np.abs(dense).max(axis=0)).all()
+    np.testing.assert_allclose(omega, np.sqrt(2 * model.strain_energy(dense, dense_slopes)),
+                               rtol=1e-12)
+
+
+def test_banded_inverse_solves_with_k_and_refuses_an_indefinite_matrix():
+    """fe._banded_inverse: K^-1 b by banded Cholesky equals a sparse LU solve (two spans, a
+    spring, a fixed end: 3 bands above the diagonal); a matrix that is not positive
+    definite gives None (eigsh then factors it itself)."""
+    import scipy.sparse
+    import scipy.sparse.linalg
+
+    import vbi.bridge.fe as fe
+
+    model = bridge(spans=[40.0, 60.0], supports=["fixed", "pinned", "pinned"], method="fe",
+                   modes=6, springs=[dict(x=70.0, vertical=1e7)]).model
+    free = model.free_dofs()
+    K = model.stiffness()[free][:, free]
+    b = np.random.default_rng(3).standard_normal(free.size)
+    exact = scipy.sparse.linalg.spsolve(K.tocsc(), b)
+    np.testing.assert_allclose(fe._banded_inverse(K).matvec(b), exact, rtol=1e-9,
+                               atol=1e-12 * np.abs(exact).max())
+    indefinite = scipy.sparse.csr_matrix(np.array([[1.0, 2.0, 0.0], [2.0, 1.0, 0.0],
+                                                   [0.0, 0.0, 1.0]]))
+    assert fe._banded_inverse(indefinite) is None
+
+
 def test_dense_assembly_has_the_sparse_entries_bit_for_bit():
     """The small models' dense K and M (BeamModel.stiffness/mass(dense=True), what eigh
     solves) hold exactly the entries of the sparse assembly (COO summed into CSR), on a

@@ -109,6 +109,16 @@ def test_table_shapes_are_mass_normalised_and_orthogonal(table):
                                full.T @ (ones @ full), rtol=1e-10, atol=1e-16)
 
 
+def test_square_integrals_are_the_diagonal_of_the_integrals(sine, table):
+    """ModalBridge.square_integrals = diag(integrals) (the same quadrature) for the sine and
+    the table bridge, mass-weighted and with another weight."""
+    for b in (sine, table):
+        for weight in (None, lambda x: np.ones_like(x), lambda x: 1.0 + x / L):
+            np.testing.assert_allclose(b.square_integrals(weight), np.diag(b.integrals(weight)),
+                                       rtol=1e-13)
+    np.testing.assert_array_equal(sine.square_integrals(), np.ones(5))
+
+
 def test_responses_from_modal_coordinates(sine):
     """y = sum phi_j q_j; M = EI y'' (sagging +: a downward sine bulge has M > 0);
     V = dM/dx; histories (T, n) give (T, len(x))."""

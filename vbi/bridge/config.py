@@ -382,7 +382,7 @@ def _with_damping(bridge: ModalBridge, v) -> ModalBridge:
         if bridge.kind == "sine":
             coefficient = np.full(n, c / bridge.sections.mu[0])
         else:
-            coefficient = c * np.diag(bridge.integrals(lambda x: np.ones_like(x)))
+            coefficient = c * bridge.square_integrals(lambda x: np.ones_like(x))
     elif kind == "modal":
         coefficient = 2 * zeta * bridge.omega
     elif kind == "rayleigh":

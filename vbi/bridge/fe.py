@@ -128,7 +128,8 @@ class BeamModel:
             M = self.mass()[free][:, free]
             start = np.random.default_rng(0).standard_normal(free.size)  # reproducible
             _, vectors = scipy.sparse.linalg.eigsh(K.tocsc(), k=n, M=M.tocsc(), sigma=0.0,
-                                                   which="LM", v0=start)
+                                                   which="LM", v0=start,
+                                                   OPinv=_banded_inverse(K))
         else:
             import scipy.linalg
             N = free.size
@@ -213,6 +214,30 @@ class BeamModel:
         of a vibration at omega (rad/s), per element."""
         k = (omega**2 * self.mu / self.EI) ** 0.25
         return np.pi / k / np.diff(self.nodes)
+
+
+def _banded_inverse(K):
+    """K^-1 as a LinearOperator by banded Cholesky (LAPACK pbtrf, then pbtrs per vector):
+    in the DOF order (w_i, theta_i) a beam's K has 3 bands above the diagonal, so each
+    solve is O(DOFs) (scipy's sparse LU, which eigsh uses for its shift-invert by default,
+    took about as long as the rest of the eigensolve: 0.27 ms per solve at 1280 DOFs
+    against 20 us). None (eigsh's own LU) when K is not positive definite."""
+    import scipy.linalg
+    import scipy.sparse.linalg
+
+    coo = K.tocoo()  # no duplicate entries: K is CSR
+    upper = coo.col >= coo.row
+    rows, cols = coo.row[upper], coo.col[upper]
+    bands = int((cols - rows).max()) if cols.size else 0
+    banded = np.zeros((bands + 1, K.shape[0]))  # LAPACK's upper band storage
+    banded[bands + rows - cols, cols] = coo.data[upper]
+    try:
+        factor = scipy.linalg.cholesky_banded(banded, check_finite=False)
+    except np.linalg.LinAlgError:
+        return None
+    return scipy.sparse.linalg.LinearOperator(
+        K.shape, dtype=float,
+        matvec=lambda b: scipy.linalg.cho_solve_banded((factor, False), b, check_finite=False))
 
 
 def _stiffness_pattern(h):

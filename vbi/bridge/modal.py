@@ -191,6 +191,17 @@ class ModalBridge:
         weight = self.sections.mu_at(x) if weight is None else weight(x)
         return phi.T @ ((w * weight)[:, None] * phi)
 
+    def square_integrals(self, weight=None) -> np.ndarray:
+        """int_0^L w(x) phi_j^2 dx, (n,): the diagonal of `integrals` (the same quadrature)
+        without its n^2 products (the viscous damping of a table bridge, the check of a modes
+        file's normalisation)."""
+        if self.kind == "sine" and weight is None and self.sections.is_uniform:
+            return np.ones(self.n_modes)
+        x, w = self.quadrature()
+        phi = self.shape(x)
+        weight = self.sections.mu_at(x) if weight is None else weight(x)
+        return np.einsum("xj,x,xj->j", phi, w * weight, phi)
+
     def quadrature(self) -> tuple[np.ndarray, np.ndarray]:
         """Points and weights on [0, L], exact for piecewise polynomials of degree <= 7
         between nodes and section edges."""

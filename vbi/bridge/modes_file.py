@@ -177,7 +177,7 @@ def _columns(path, header) -> dict[str, int]:
 
 def _check_normalisation(bridge: ModalBridge, path) -> None:
     """int mu phi_j^2 dx = 1 to NORMALISATION_TOLERANCE (mu from the [bridge] section)."""
-    norm = np.diag(bridge.integrals())
+    norm = bridge.square_integrals()
     error = np.abs(norm - 1)
     if error.max() > NORMALISATION_TOLERANCE:
         j = int(np.argmax(error))
