@@ -184,23 +184,29 @@ class ModalBridge:
         """G_jk = int_0^L w(x) phi_j phi_k dx, (n, n): w = mu (kg/m) by default, the
         mass matrix (identity for mass-normalised shapes); w = 1 gives int phi_j phi_k dx.
         Exact (Gauss-Legendre, 4 points per piece between nodes and section edges)."""
-        if self.kind == "sine" and weight is None and self.sections.is_uniform:
+        if self._orthonormal_sines(weight):
             return np.eye(self.n_modes)
-        x, w = self.quadrature()
-        phi = self.shape(x)
-        weight = self.sections.mu_at(x) if weight is None else weight(x)
-        return phi.T @ ((w * weight)[:, None] * phi)
+        phi, weights = self._weighted_quadrature(weight)
+        return phi.T @ (weights[:, None] * phi)
 
     def square_integrals(self, weight=None) -> np.ndarray:
         """int_0^L w(x) phi_j^2 dx, (n,): the diagonal of `integrals` (the same quadrature)
         without its n^2 products (the viscous damping of a table bridge, the check of a modes
         file's normalisation)."""
-        if self.kind == "sine" and weight is None and self.sections.is_uniform:
+        if self._orthonormal_sines(weight):
             return np.ones(self.n_modes)
+        phi, weights = self._weighted_quadrature(weight)
+        return np.einsum("xj,x,xj->j", phi, weights, phi)
+
+    def _orthonormal_sines(self, weight) -> bool:
+        """The mass integrals of a uniform sine bridge: the identity, exactly."""
+        return self.kind == "sine" and weight is None and self.sections.is_uniform
+
+    def _weighted_quadrature(self, weight):
+        """(phi at the quadrature points (points, n), each point's quadrature weight times
+        w(x): mu by default)."""
         x, w = self.quadrature()
-        phi = self.shape(x)
-        weight = self.sections.mu_at(x) if weight is None else weight(x)
-        return np.einsum("xj,x,xj->j", phi, w * weight, phi)
+        return self.shape(x), w * (self.sections.mu_at(x) if weight is None else weight(x))
 
     def quadrature(self) -> tuple[np.ndarray, np.ndarray]:
         """Points and weights on [0, L], exact for piecewise polynomials of degree <= 7
