@@ -49,9 +49,10 @@ ELEMENTS_PER_SPAN = 20
 MIN_ELEMENTS_PER_HALF_WAVE = 3
 #: models with more free DOFs use sparse shift-invert (ARPACK) instead of dense eigh
 #: (subset of the n largest 1 / omega^2). Measured on this 2-core machine, min of 7, dense
-#: / sparse: 0.48 / 2.3 ms at 80 DOFs, 1.2 / 2.4 at 120, 3.2 / 3.3 at 160, 4.8 / 7 at 200,
-#: 9 / 8 at 240, 10 / 6.2 at 320, 253 / 47 at 1280; with both cores busy (one process in
-#: BLAS matrix products) 0.9 / 2.5 at 120 and 1.9 / 3.4 at 160: dense up to 160
+#: / sparse (shift-invert by banded Cholesky, `_banded_inverse`): 1.1 / 3.4 ms at 80 DOFs
+#: (4 modes), 1.5 / 3.1 at 120, 3.0 / 4.1 at 160, 6.1 / 4.3 at 240, 9.6 / 5.0 at 320 (16
+#: modes), 21 / 5.2 at 480 (with eigsh's own sparse LU before: 3.2 / 3.3 at 160, 253 / 47
+#: at 1280): dense up to 160
 SPARSE_DOFS = 160
 
 
