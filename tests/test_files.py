@@ -151,6 +151,44 @@ def test_a_bug_in_the_writer_propagates_and_leaves_nothing(tmp_path):
     assert os.listdir(tmp_path) == []
 
 
+def test_a_hashed_file_knows_its_sha256_as_written(tmp_path):
+    """AtomicFile(digest=True): the SHA-256 of the bytes written equals hashlib's of the
+    committed file, binary (pieces and memoryviews), text (UTF-8, through
+    io.TextIOWrapper, as a sweep's CSV) and a Parquet file written by pyarrow's writer
+    through it (as a sweep's table: row groups, then the footer)."""
+    import hashlib
+
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    def sha256(path):
+        return hashlib.sha256(path.read_bytes()).hexdigest()
+
+    binary = files.AtomicFile(tmp_path / "raw.bin", "--out", digest=True)
+    pieces = [b"vbi", bytes(range(256)) * 999, memoryview(np.arange(4097.0)).cast("B"), b""]
+    for piece in pieces:
+        binary.run(binary.fh.write, piece)
+    assert sha256(binary.commit()) == binary.sha256
+    assert (tmp_path / "raw.bin").read_bytes() == b"".join(bytes(p) for p in pieces)
+
+    text = files.AtomicFile(tmp_path / "table.csv", "--out", text=True, digest=True)
+    text.run(text.fh.write, "a_w [m/s^2],case\n" + "".join(f"{i / 7:.17g},{i}\n"
+                                                          for i in range(20000)))
+    text.run(text.fh.write, "Δ 0.5\n")
+    assert sha256(text.commit()) == text.sha256
+
+    table = pa.table({"case": np.arange(50000), "a_w": np.random.default_rng(1).random(50000)})
+    parquet = files.AtomicFile(tmp_path / "table.parquet", "--out", digest=True)
+    writer = pq.ParquetWriter(parquet.fh, table.schema)
+    for start in range(0, 50000, 12500):
+        writer.write_table(table.slice(start, 12500))
+    writer.close()
+    assert sha256(parquet.commit()) == parquet.sha256
+    assert pq.read_table(tmp_path / "table.parquet").equals(table)
+    assert sorted(os.listdir(tmp_path)) == ["raw.bin", "table.csv", "table.parquet"]
+
+
 def test_the_temporary_is_recognisable_while_writing(tmp_path):
     seen = []
     files.atomic_write(tmp_path / "run.npz", lambda fh: seen.extend(os.listdir(tmp_path)),

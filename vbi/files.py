@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import ctypes
 import errno
+import hashlib
 import io
 import os
 import re
@@ -136,26 +137,66 @@ def atomic_write(path, write, field: str, text: bool = False) -> Path:
     return file.commit()
 
 
+class _Hashed(io.RawIOBase):
+    """A binary output that hands every byte written to `raw` and to a SHA-256: the hash
+    of the file as it is written, without reading it back."""
+
+    def __init__(self, raw):
+        super().__init__()
+        self.raw, self.digest = raw, hashlib.sha256()
+
+    def writable(self) -> bool:
+        return True
+
+    def write(self, data) -> int:
+        written = self.raw.write(data)  # a BufferedWriter: all of it, or an OSError
+        self.digest.update(data)
+        return written
+
+    def tell(self) -> int:
+        return self.raw.tell()
+
+    def flush(self) -> None:
+        self.raw.flush()
+
+    def fileno(self) -> int:
+        return self.raw.fileno()
+
+    def close(self) -> None:
+        if not self.closed:
+            super().close()  # flushes
+            self.raw.close()
+
+
 class AtomicFile:
     """`atomic_write` in steps, for an output written piece by piece (a sweep's table as
     its parts come in): the temporary is opened here, `run(action, ...)` calls an action
     that writes to `fh`, `commit()` fsyncs and renames it onto `path`; `discard()` (or
     any error in `run` or `commit`, an OSError as one InputError naming the field)
-    removes it and leaves `path` as it was."""
+    removes it and leaves `path` as it was. With `digest`, `sha256` is the hex SHA-256
+    of the bytes written (of the whole file once committed)."""
 
-    def __init__(self, path, field: str, text: bool = False):
+    def __init__(self, path, field: str, text: bool = False, digest: bool = False):
         self.path, self.field = Path(path), field
         self.tmp = temporary_name(self.path)
-        self.fh = self._raw = None
+        self.fh = self._raw = self._hashed = None
         self.committed = False
-        self.run(self._open, text)
+        self.run(self._open, text, digest)
 
-    def _open(self, text: bool) -> None:
+    def _open(self, text: bool, digest: bool) -> None:
         self.tmp.unlink(missing_ok=True)  # a dead process of the same pid left it
         fd = os.open(self.tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
         self._raw = os.fdopen(fd, "wb")
-        self.fh = io.TextIOWrapper(self._raw, encoding="utf-8", newline="") if text \
-            else self._raw
+        binary = self._raw
+        if digest:
+            binary = self._hashed = _Hashed(self._raw)
+        self.fh = io.TextIOWrapper(binary, encoding="utf-8", newline="") if text else binary
+
+    @property
+    def sha256(self) -> str:
+        """The hex SHA-256 of the bytes written so far (`digest`; after `commit`: the
+        file's)."""
+        return self._hashed.digest.hexdigest()
 
     def run(self, action, *args):
         """action(*args); an error discards the temporary."""

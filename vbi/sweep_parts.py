@@ -309,7 +309,8 @@ class Assembly:
 
     So the end of a sweep costs the last row group and the renames, not a second pass
     over every part (23 s of the million's 11 minutes, in the sweep's own process while
-    the workers had stopped). Parts that come in out of order wait in memory up to
+    the workers had stopped), nor a read of the table for its sha256: it is hashed as it
+    is written (AtomicFile's digest). Parts that come in out of order wait in memory up to
     PENDING_BYTES, later ones are read back from disk at their turn (memory stays flat);
     Parquet rows are gathered into row groups of at least ROW_GROUP_ROWS. A part read
     back that fails verification stops the run (nothing is written) and is forgotten, so
@@ -325,7 +326,7 @@ class Assembly:
         self.next = 0  # the next chunk to write
         self.writer, self.gathered, self.gathered_rows = None, [], 0
         self.csv = self.out.suffix == ".csv"
-        self.file = AtomicFile(self.out, "--out", text=self.csv)
+        self.file = AtomicFile(self.out, "--out", text=self.csv, digest=True)
 
     def add(self, chunk: int, table) -> None:
         """Chunk `chunk`'s part, just written to its file: written to the table at its
@@ -396,7 +397,7 @@ class Assembly:
         sidecar = Path(f"{self.out}.json")
         sidecar.unlink(missing_ok=True)  # a sidecar names the table only once it is in place
         self.file.commit()
-        self.meta["table_sha256"] = sha256_of(self.out)
+        self.meta["table_sha256"] = self.file.sha256  # hashed as written
         atomic_write_text(sidecar, json.dumps(self.meta, indent=1), "--out")
         shutil.rmtree(self.parts.folder, ignore_errors=True)
         return self.study.n_cases
