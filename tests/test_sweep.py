@@ -2,6 +2,7 @@
 
 import hashlib
 import json
+import multiprocessing
 import signal
 import socket
 import subprocess
@@ -237,24 +238,48 @@ def test_local_dask_cluster_of_two_workers_gives_the_same_table(reference, tmp_p
     pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
 
 
+@pytest.mark.parametrize("fork, other_thread, method", [
+    (True, False, "fork"), (True, True, "forkserver"), (False, False, "forkserver")])
 def test_chunks_run_in_worker_processes_give_the_same_table(reference, tmp_path,
-                                                            monkeypatch):
+                                                            monkeypatch, fork, other_thread,
+                                                            method):
     """A large study's chunks run whole in a pool of worker processes (sweep.chunk_
     processes, forced here for the 48 cases in 16 chunks): the table is the thread path's,
-    bit for bit, whatever order the parts come back in."""
+    bit for bit, whatever order the parts come back in; forked from the sweep's process
+    (sweep.FORK, Linux) unless another Python thread runs in it, else from a forkserver
+    (the fork in a fresh process: test_sweep_faults.py's caller-output test)."""
+    import threading
+
     from vbi import sweep
 
+    if method == "forkserver" and "forkserver" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no forkserver here")
     path, table, _ = reference
     monkeypatch.setattr(sweep, "PROCESS_MIN_CASES", 1)
     monkeypatch.setattr(sweep, "_cores", lambda: 2)
+    monkeypatch.setattr(sweep, "FORK", fork)
     assert sweep.chunk_processes(study.load(path)) == 2
     started = []
     start = sweep.start_processes
-    monkeypatch.setattr(sweep, "start_processes",
-                        lambda s, n: started.append(n) or start(s, n))
+
+    def recorded(s, n):
+        pool = start(s, n)
+        started.append((n, pool._mp_context.get_start_method()))
+        return pool
+
+    monkeypatch.setattr(sweep, "start_processes", recorded)
     out = tmp_path / "results.parquet"
-    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
-    assert started == [2]
+    if threading.active_count() > 1:  # left by an earlier test here (Dask's offload thread)
+        method = "forkserver"
+    release = threading.Event()
+    waiting = threading.Thread(target=release.wait)
+    if other_thread:
+        waiting.start()
+    try:
+        assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
+    finally:
+        release.set()
+    assert started == [(2, method)]
     pd.testing.assert_frame_equal(pd.read_parquet(out), table, check_exact=True)
     # small studies and one core stay in this process
     monkeypatch.setattr(sweep, "PROCESS_MIN_CASES", 49)
@@ -380,3 +405,21 @@ def test_example_studies_are_valid_and_the_readme_one_has_10000_crossings():
     assert big.n_cases == 10_000 and big.base.run.dt == 1e-3
     assert validate(big, threads=2).validated == 100  # every step-size check of a single run
     assert study.load(ROOT / "examples" / "small_study.toml").n_cases == 24
+
+
+def test_the_progress_bar_starts_no_thread(capsys):
+    """vbi.progress.progress_bar: a visible tqdm bar on stderr, without the monitor thread
+    plain tqdm starts with its first bar and keeps (a sweep forks its workers only when no
+    other thread runs: sweep.start_processes)."""
+    import threading
+
+    from vbi.progress import progress_bar
+
+    before = set(threading.enumerate())
+    bar = progress_bar(total=3, unit="case", desc="study", mininterval=0)
+    for _ in range(3):
+        bar.update()
+    during = set(threading.enumerate())
+    bar.close()
+    assert during == before == set(threading.enumerate())
+    assert "study: 100%" in capsys.readouterr().err

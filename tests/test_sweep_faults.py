@@ -469,10 +469,20 @@ def children(pid: int) -> set[int]:
     return found
 
 
+def _link(fd: Path) -> str:
+    """Where a /proc/PID/fd entry points ('' if it went meanwhile)."""
+    try:
+        return os.readlink(fd)
+    except OSError:
+        return ""
+
+
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
 def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
     """SIGKILL to a sweep running its chunks in worker processes: the processes it started
-    (forkserver, workers) end by themselves, and --resume gives the uninterrupted table."""
+    (workers, forked on Linux; elsewhere a forkserver and workers) end by themselves, none
+    holds a descriptor of the output lock (a forked worker closes its copy), and --resume
+    gives the uninterrupted table."""
     # 192 cases in 32 chunks (below TOGETHER_MIN_CASES: no lanes kernel to compile)
     text = STUDY.replace("road.realisations = 6", "road.realisations = 24").replace(
         "chunk = 3", "chunk = 6")
@@ -489,9 +499,14 @@ def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
         time.sleep(0.002)
     started = children(running.pid)
     started |= {p for child in started for p in children(child)}
+    lock = Path(f"{out}.lock").resolve()
+    holding = {p for p in started for fd in Path(f"/proc/{p}/fd").glob("*")
+               if _link(fd) == str(lock)}
+    held_by_sweep = any(_link(fd) == str(lock) for fd in Path(f"/proc/{running.pid}/fd").glob("*"))
     running.kill()
     running.wait()
-    assert len(started) >= 2  # the forkserver and at least one worker
+    assert len(started) >= 2  # two workers, or the forkserver and at least one worker
+    assert held_by_sweep and not holding
     gone = time.monotonic() + 30
     while time.monotonic() < gone and any(Path(f"/proc/{p}").exists() for p in started):
         time.sleep(0.05)
@@ -503,6 +518,33 @@ def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
     assert main(["sweep", str(study_file), "--out", str(whole), "--quiet"]) == 0
     pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole),
                                   check_exact=True)
+
+
+def test_worker_processes_do_not_write_the_callers_output_again(tmp_path):
+    """A script that printed (stdout a pipe: block-buffered, not flushed) and then calls
+    vbi.cli.main(["sweep", ...]) with worker processes, forked on Linux (no other thread
+    runs in a fresh process): its text appears once (a forked worker that inherited the
+    unflushed buffer would write it again when it ends), and the sweep's own line once;
+    the forked workers' table is the one-process table, bit for bit."""
+    study_file = write(tmp_path, "study.toml", STUDY)
+    out, here = tmp_path / "results.parquet", tmp_path / "here.parquet"
+    script = ("import sys; from vbi import sweep; sweep.PROCESS_MIN_CASES = 1\n"
+              "start = sweep.start_processes\n"
+              "def started(study, n):\n"
+              "    pool = start(study, n)\n"
+              "    print('start method', pool._mp_context.get_start_method(), file=sys.stderr)\n"
+              "    return pool\n"
+              "sweep.start_processes = started\n"
+              "print('printed before the sweep'); from vbi.cli import main\n"
+              "if __name__ == '__main__':\n    sys.exit(main(sys.argv[1:]))")
+    done = subprocess.run([sys.executable, "-c", script, "sweep", str(study_file), "--out",
+                           str(out)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert f"start method {'fork' if sweep.FORK else 'forkserver'}\n" in done.stderr
+    assert done.stdout.count("printed before the sweep") == 1, done.stdout
+    assert done.stdout.count(f"wrote {out}") == 1, done.stdout
+    assert main(["sweep", str(study_file), "--out", str(here), "--quiet"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(here), check_exact=True)
 
 
 #: run in a child sweep: Ctrl-C as a terminal delivers it (a child inherits an ignored

@@ -31,6 +31,7 @@ from . import comfort
 from .crossing import Crossing
 from .errors import InputError
 from .params import Scenario
+from .progress import progress_bar
 from .result import output_names
 from .study_cases import (
     APPROACH_M,
@@ -103,10 +104,8 @@ def crossing_metrics(case: Case) -> dict:
 
 def run_cases(cases, jobs: int = 1, progress: bool = True) -> list[dict]:
     """crossing_metrics of each case, in order; `jobs` processes; tqdm bar on stderr."""
-    from tqdm import tqdm
-
-    bar = tqdm(total=len(cases), desc="crossings", unit="run", file=sys.stderr,
-               disable=not progress, smoothing=0.1)
+    bar = progress_bar(total=len(cases), desc="crossings", unit="run", disable=not progress,
+                       smoothing=0.1)
     try:
         if jobs <= 1:
             out = []

@@ -4,23 +4,24 @@ The study (vbi.study) is cut into chunks of `[study] chunk` consecutive cases; a
 is one call of the batched kernel (vbi.batch), here or as one task on a Dask cluster
 (`--workers N`: a secured local cluster; `--scheduler tcp://HOST:PORT` or `tls://...`
 with `--security FILE`: see vbi.sweep_cluster). Here, a study of PROCESS_MIN_CASES cases
-or more runs each chunk whole in one of a worker process per core (forkserver; like any
-multiprocessing code, a script that calls vbi.cli.main needs an
-`if __name__ == "__main__":` guard), and this process writes the parts. One sweep at a
-time writes an output (an OS lock on `<out>.lock`). Each finished chunk is written at
-once, atomically, as a Parquet part file in `<out>.parts/` and recorded (sha256, rows)
-in a manifest naming the study file's sha256, every input file's path and sha256, the
-package version, the sha256 of the vbi sources and the generated kernels' hashes
-(vbi.sweep_parts). A sweep killed at any moment loses at most the chunks in flight
-and the parts of its last second (written, not yet recorded: they are recomputed);
-`--resume` verifies the parts, recomputes any that is damaged, and runs the missing
-chunks of the same study with the same inputs and code; it reports a finished run as
-complete. The final table (a row per case: every axis value, then the metrics, column
-names with units) is written in case order as the parts come in (those of a resumed
-run's earlier chunks read back and verified) and renamed into place at the end, with a
-sidecar `<out>.json` (and Parquet metadata "vbi") holding the study file, the inputs,
-the version and the hashes. Results depend on the case alone (seeds by case index),
-never on chunking, order or the number of workers.
+or more runs each chunk whole in one of a worker process per core, and this process
+writes the parts. The workers are forked once the study is validated, on Linux (they
+start with its imports and numba's set-up); elsewhere they come from a forkserver, and
+like any such multiprocessing code, a script that calls vbi.cli.main then needs an
+`if __name__ == "__main__":` guard. One sweep at a time writes an output (an OS lock on
+`<out>.lock`). Each finished chunk is written at once, atomically, as a Parquet part
+file in `<out>.parts/` and recorded (sha256, rows) in a manifest naming the study file's
+sha256, every input file's path and sha256, the package version, the sha256 of the vbi
+sources and the generated kernels' hashes (vbi.sweep_parts). A sweep killed at any
+moment loses at most the chunks in flight and the parts of its last second (written, not
+yet recorded: they are recomputed); `--resume` verifies the parts, recomputes any that
+is damaged, and runs the missing chunks of the same study with the same inputs and code;
+it reports a finished run as complete. The final table (a row per case: every axis
+value, then the metrics, column names with units) is written in case order as the parts
+come in (those of a resumed run's earlier chunks read back and verified) and renamed
+into place at the end, with a sidecar `<out>.json` (and Parquet metadata "vbi") holding
+the study file, the inputs, the version and the hashes. Results depend on the case alone
+(seeds by case index), never on chunking, order or the number of workers.
 
 Before any work the sweep checks its budgets (vbi.budget): at most `--max-cases` cases
 (checked before the grid is expanded), at most MAX_PARTS part files (a larger chunk is
@@ -51,7 +52,7 @@ from . import __version__, budget, kernels
 from . import study as study_module
 from .errors import InputError, SimulationError
 from .files import check_writable
-from .sweep_parts import Assembly, OutputLock, Parts, finished, note
+from .sweep_parts import Assembly, OutputLock, Parts, close_inherited_locks, finished, note
 
 COMMAND = "sweep"
 SUFFIXES = (".parquet", ".csv")
@@ -345,7 +346,8 @@ def _cores() -> int:
 #: prepared and integrated on one thread, in `_cores()` worker processes while this one
 #: writes the parts: a case's preparation is Python under the GIL (0.3 ms of a 1.2 ms
 #: case), so one process's threads leave the second core partly idle (bench_sweep.py's
-#: whole-command lines); starting the processes costs about a second
+#: whole-command lines); forking them costs milliseconds, their first chunk (numba's
+#: kernels loaded) a few tenths of a second
 PROCESS_MIN_CASES = 2000
 
 
@@ -396,11 +398,12 @@ def _adopt(study) -> None:
 
     global _STUDY
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    close_inherited_locks()
     _STUDY = study
     parent = multiprocessing.parent_process()
     if parent is not None:  # end with the sweep, even if it was killed (SIGKILL, OOM)
         threading.Thread(target=_end_with, args=(parent.sentinel,), daemon=True).start()
-    from . import batch  # noqa: F401  (the numerical stack, while the sweep validates)
+    from . import batch  # noqa: F401  (the numerical stack: a forked worker has it)
 
     study_kernels(study)
 
@@ -419,14 +422,29 @@ def _chunk_in_process(chunk: int):
     return (chunk, *run_chunk(_STUDY, chunk, 1, _TEMPLATES))
 
 
+#: fork the worker processes (Linux): they inherit this process's imports, kernel modules
+#: and numba's CPU target, set up by the validation. From a forkserver each worker took
+#: 0.6 s to start and 0.7 s more for its first chunk (numba's first dispatch); the 8000
+#: cases of bench_sweep.py's whole command on 2 cores: 4.0 against 4.6 s wall (median of
+#: 8 paired runs, farm-bench)
+FORK = sys.platform.startswith("linux")
+
+
 def start_processes(study, processes: int):
-    """A pool of `processes` worker processes for the study's chunks (forkserver: no fork
-    of this process's threads), started before the sweep validates the study so that their
-    start (imports, kernel modules) runs beside it."""
+    """A pool of `processes` worker processes for the study's chunks, started after the
+    sweep validated the study. Forked (FORK) from this process if it runs no other
+    Python thread (a caller's could hold a lock the child would wait on for ever):
+    numpy's BLAS pool re-forms itself in a child, the sweep's own threads start later (its
+    progress bar), numba's thread pool only in a worker, and multiprocessing flushes
+    stdout and stderr before it forks; each child closes its copy of the output lock
+    (`_adopt`). Otherwise from a forkserver that imports vbi.sweep."""
     import multiprocessing
+    import threading
     from concurrent.futures import ProcessPoolExecutor
 
-    if "forkserver" in multiprocessing.get_all_start_methods():
+    if FORK and threading.active_count() == 1:
+        context = multiprocessing.get_context("fork")
+    elif "forkserver" in multiprocessing.get_all_start_methods():
         context = multiprocessing.get_context("forkserver")
         # the server imports vbi.sweep, not the caller's __main__; each worker imports that
         # as multiprocessing does: a script calling vbi.cli.main needs a __name__ guard
@@ -598,14 +616,14 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
     processes = 0 if workers or args.scheduler else chunk_processes(study)
     with contextlib.ExitStack() as cleanup:
         pool = None
-        if processes:  # started now: their start runs beside the validation
-            pool = start_processes(study, processes)
-            cleanup.callback(pool.shutdown, wait=True, cancel_futures=True)
         if fresh:
             needs = validate(study, _cores())
         else:  # validated when it began: what a case needs, from its corners and a sample
             needs = validate(study, 1, limit=16)
         memory = None if args.scheduler else check_memory(study, needs, workers, requested_chunk)
+        if processes:  # once the study is validated and fits: forked, they start warm
+            pool = start_processes(study, processes)
+            cleanup.callback(pool.shutdown, wait=True, cancel_futures=True)
         chunk_s = min(study.chunk, study.n_cases) * needs.steps_per_case * step_seconds(study)
         client = cluster = None
         if args.scheduler is not None:
@@ -651,12 +669,13 @@ def _execute(args, study, parts, meta, assembly, todo, client, workers, stall_s,
              pool) -> None:
     """Run the chunks `todo` here or on the cluster, writing each part as it finishes (its
     file, and the table at its turn)."""
-    from tqdm import tqdm
+    from .progress import progress_bar
 
     remaining = set(todo)
     done = sum(len(study.chunk_cases(c)) for c in range(study.n_chunks) if c not in remaining)
-    bar = tqdm(total=study.n_cases, initial=done, unit="case", desc=Path(study.path).stem,
-               file=sys.stderr, disable=args.quiet, smoothing=0.05, dynamic_ncols=True)
+    bar = progress_bar(total=study.n_cases, initial=done, unit="case",
+                       desc=Path(study.path).stem, disable=args.quiet, smoothing=0.05,
+                       dynamic_ncols=True)
 
     def record(chunk, part, used):
         if (used["kernels"].items() - meta["kernels"].items()

@@ -22,6 +22,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import fcntl
 import hashlib
@@ -70,6 +71,20 @@ def sha256_of(path: Path) -> str:
 
 # --- one writer ------------------------------------------------------------------------
 
+#: the lock files' descriptors this process holds (a forked worker closes its copies)
+_HELD_LOCKS: set = set()
+
+
+def close_inherited_locks() -> None:
+    """In a forked worker: close its copies of the sweep's lock descriptors. The lock
+    stays the sweep's (flock ends when the last copy is closed), and no worker that
+    outlived a killed sweep could hold it."""
+    for fd in _HELD_LOCKS:
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    _HELD_LOCKS.clear()
+
+
 class OutputLock:
     """An exclusive flock on `<out>.lock` for the run (a context manager)."""
 
@@ -102,10 +117,12 @@ class OutputLock:
         os.ftruncate(fd, 0)
         os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
         self.fd = fd
+        _HELD_LOCKS.add(fd)
         return self
 
     def __exit__(self, *exc) -> None:
         if self.fd is not None:
+            _HELD_LOCKS.discard(self.fd)
             self.path.unlink(missing_ok=True)  # still held: nobody else can own this file
             os.close(self.fd)
             self.fd = None
