@@ -221,41 +221,67 @@ class Attribution:
         return False
 
 
+def tree_rss(root: int, exclude: int | None = None) -> int:
+    """The summed resident memory (bytes) of process `root` and of every process it
+    started, and theirs (/proc, Linux), but `exclude`."""
+    page = os.sysconf("SC_PAGE_SIZE")
+    parent, rss = {}, {}
+    for stat in os.scandir("/proc"):
+        if not stat.name.isdigit():
+            continue
+        try:
+            with open(f"/proc/{stat.name}/stat") as fh:
+                fields = fh.read().rsplit(")", 1)[1].split()
+            with open(f"/proc/{stat.name}/statm") as fh:
+                rss[int(stat.name)] = int(fh.read().split()[1]) * page
+        except (OSError, IndexError, ValueError):
+            continue
+        parent[int(stat.name)] = int(fields[1])
+    tree, grown = {root}, True
+    while grown:
+        more = {p for p, pp in parent.items() if pp in tree} - tree
+        tree |= more
+        grown = bool(more)
+    return sum(rss.get(p, 0) for p in tree - {exclude})
+
+
 def sample_tree_rss(path: str, period_s: float = 0.2) -> None:
     """In a process about to be timed: sample the summed resident memory of it and of every
-    process it starts, and theirs (/proc, Linux), every `period_s`, and write the peak
-    (bytes) to `path` at exit. A sweep's worker processes are children of a forkserver, so
-    the rusage that `processes` reads does not see them."""
+    process it starts, and theirs (`tree_rss`), every `period_s`, and write the peak
+    (bytes) to `path` at exit. The rusage that `processes` reads gives the largest
+    process, not the sum, and misses a forkserver's children. The sampler is a process
+    of its own (`python timing.py sample ...`, not counted): a thread here would keep a
+    sweep from forking its workers (vbi.sweep.start_processes)."""
     import atexit
-    import threading
+    import sys
 
-    page = os.sysconf("SC_PAGE_SIZE")
-    peak = [0]
+    sampler = subprocess.Popen([sys.executable, __file__, "sample", str(os.getpid()), path,
+                                str(period_s)], stdin=subprocess.PIPE)
 
-    def tree_rss() -> int:
-        parent, rss = {}, {}
-        for stat in os.scandir("/proc"):
-            if not stat.name.isdigit():
-                continue
-            try:
-                with open(f"/proc/{stat.name}/stat") as fh:
-                    fields = fh.read().rsplit(")", 1)[1].split()
-                with open(f"/proc/{stat.name}/statm") as fh:
-                    rss[int(stat.name)] = int(fh.read().split()[1]) * page
-            except (OSError, IndexError, ValueError):
-                continue
-            parent[int(stat.name)] = int(fields[1])
-        tree, grown = {os.getpid()}, True
-        while grown:
-            more = {p for p, pp in parent.items() if pp in tree} - tree
-            tree |= more
-            grown = bool(more)
-        return sum(rss.get(p, 0) for p in tree)
+    def stop():  # the last sample, written before this process ends
+        sampler.stdin.close()
+        sampler.wait()
 
-    def watch():
-        while True:
-            peak[0] = max(peak[0], tree_rss())
-            time.sleep(period_s)
+    atexit.register(stop)
 
-    threading.Thread(target=watch, daemon=True).start()
-    atexit.register(lambda: open(path, "w").write(str(max(peak[0], tree_rss()))))
+
+def _sample(root: int, path: str, period_s: float) -> None:
+    """The sampler of `sample_tree_rss`: until its stdin closes (the timed process ends)."""
+    import select
+    import sys
+
+    peak = 0
+    while True:
+        peak = max(peak, tree_rss(root, exclude=os.getpid()))
+        ready, _, _ = select.select([sys.stdin], [], [], period_s)
+        if ready and not sys.stdin.buffer.read1(1):
+            break
+    with open(path, "w") as fh:
+        fh.write(str(max(peak, tree_rss(root, exclude=os.getpid()))))
+
+
+if __name__ == "__main__":  # python timing.py sample ROOT PATH PERIOD_S
+    import sys
+
+    if sys.argv[1:2] == ["sample"]:
+        _sample(int(sys.argv[2]), sys.argv[3], float(sys.argv[4]))
