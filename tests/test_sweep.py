@@ -246,8 +246,9 @@ def test_chunks_run_in_worker_processes_give_the_same_table(reference, tmp_path,
     """A large study's chunks run whole in a pool of worker processes (sweep.chunk_
     processes, forced here for the 48 cases in 16 chunks): the table is the thread path's,
     bit for bit, whatever order the parts come back in; forked from the sweep's process
-    (sweep.FORK, Linux) unless another Python thread runs in it, else from a forkserver
-    (the fork in a fresh process: test_sweep_faults.py's caller-output test)."""
+    (sweep.FORK, Linux) unless another Python thread runs in it (or numba's thread pool
+    was started), else from a forkserver (both in fresh processes: test_sweep_faults.py's
+    caller-output test)."""
     import threading
 
     from vbi import sweep
@@ -269,8 +270,8 @@ def test_chunks_run_in_worker_processes_give_the_same_table(reference, tmp_path,
 
     monkeypatch.setattr(sweep, "start_processes", recorded)
     out = tmp_path / "results.parquet"
-    if threading.active_count() > 1:  # left by an earlier test here (Dask's offload thread)
-        method = "forkserver"
+    if not sweep._can_fork():  # an earlier test here left a thread (Dask's offload thread)
+        method = "forkserver"  # or started numba's thread pool
     release = threading.Event()
     waiting = threading.Thread(target=release.wait)
     if other_thread:

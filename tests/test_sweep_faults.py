@@ -520,15 +520,19 @@ def test_a_killed_sweep_leaves_no_worker_processes_and_resumes(tmp_path):
                                   check_exact=True)
 
 
-def test_worker_processes_do_not_write_the_callers_output_again(tmp_path):
+@pytest.mark.parametrize("numba_threads", [False, True])
+def test_worker_processes_do_not_write_the_callers_output_again(tmp_path, numba_threads):
     """A script that printed (stdout a pipe: block-buffered, not flushed) and then calls
-    vbi.cli.main(["sweep", ...]) with worker processes, forked on Linux (no other thread
-    runs in a fresh process): its text appears once (a forked worker that inherited the
-    unflushed buffer would write it again when it ends), and the sweep's own line once;
-    the forked workers' table is the one-process table, bit for bit."""
+    vbi.cli.main(["sweep", ...]) with worker processes: forked on Linux (no other thread
+    runs in a fresh process), from a forkserver if the script started numba's thread pool
+    (GNU OpenMP's would end a forked child that used it). Its text appears once (a forked
+    worker that inherited the unflushed buffer would write it again when it ends), and
+    the sweep's own line once; the workers' table is the one-process table, bit for
+    bit."""
     study_file = write(tmp_path, "study.toml", STUDY)
     out, here = tmp_path / "results.parquet", tmp_path / "here.parquet"
-    script = ("import sys; from vbi import sweep; sweep.PROCESS_MIN_CASES = 1\n"
+    launch = "import numba; numba.get_num_threads()\n" if numba_threads else ""
+    script = (launch + "import sys; from vbi import sweep; sweep.PROCESS_MIN_CASES = 1\n"
               "start = sweep.start_processes\n"
               "def started(study, n):\n"
               "    pool = start(study, n)\n"
@@ -540,7 +544,8 @@ def test_worker_processes_do_not_write_the_callers_output_again(tmp_path):
     done = subprocess.run([sys.executable, "-c", script, "sweep", str(study_file), "--out",
                            str(out)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    assert f"start method {'fork' if sweep.FORK else 'forkserver'}\n" in done.stderr
+    method = "fork" if sweep.FORK and not numba_threads else "forkserver"
+    assert f"start method {method}\n" in done.stderr
     assert done.stdout.count("printed before the sweep") == 1, done.stdout
     assert done.stdout.count(f"wrote {out}") == 1, done.stdout
     assert main(["sweep", str(study_file), "--out", str(here), "--quiet"]) == 0

@@ -430,19 +430,35 @@ def _chunk_in_process(chunk: int):
 FORK = sys.platform.startswith("linux")
 
 
+def _can_fork() -> bool:
+    """FORK, and this process runs no other Python thread (a caller's could hold a lock
+    that a child would wait on for ever) and has not started numba's thread pool (GNU
+    OpenMP's cannot run in a forked child: "fork() called from a process already using
+    GNU OpenMP")."""
+    import threading
+
+    import numba
+
+    if not FORK or threading.active_count() > 1:
+        return False
+    try:
+        numba.threading_layer()  # a ValueError until the pool is started
+    except ValueError:
+        return True
+    return False
+
+
 def start_processes(study, processes: int):
     """A pool of `processes` worker processes for the study's chunks, started after the
-    sweep validated the study. Forked (FORK) from this process if it runs no other
-    Python thread (a caller's could hold a lock the child would wait on for ever):
-    numpy's BLAS pool re-forms itself in a child, the sweep's own threads start later (its
-    progress bar), numba's thread pool only in a worker, and multiprocessing flushes
-    stdout and stderr before it forks; each child closes its copy of the output lock
-    (`_adopt`). Otherwise from a forkserver that imports vbi.sweep."""
+    sweep validated the study. Forked if `_can_fork`: numpy's BLAS pool re-forms itself in
+    a child, the sweep's own threads start later (its progress bar), numba's thread pool
+    only in a worker, and multiprocessing flushes stdout and stderr before it forks; each
+    child closes its copy of the output lock (`_adopt`). Otherwise from a forkserver that
+    imports vbi.sweep."""
     import multiprocessing
-    import threading
     from concurrent.futures import ProcessPoolExecutor
 
-    if FORK and threading.active_count() == 1:
+    if _can_fork():
         context = multiprocessing.get_context("fork")
     elif "forkserver" in multiprocessing.get_all_start_methods():
         context = multiprocessing.get_context("forkserver")
