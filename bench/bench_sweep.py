@@ -26,11 +26,11 @@ in crossings per second, best (and median) of interleaved repeats, all in this r
    per case (the slope between the two sizes) over the batched kernel's on 2 threads
    (target <= 1.5); 1 core over 2 cores (CPU affinity set before numba starts; one core
    runs the chunks in the sweep's own process, two in two worker processes) for the
-   smaller sweep and for the million extrapolated from both sizes on each (target >=
-   1.8); the peak RSS at both sizes (flat) of the sweep's process and of it with its
-   workers; the million crossings extrapolated, the fixed cost plus 1e6 times the slope
-   (target < 10 min); and the same study with independent roads (a road per case) as
-   information.
+   smaller sweep and for the million extrapolated from both sizes on each, round by
+   round (target >= 1.8); the peak RSS at both sizes (flat) of the sweep's process and
+   of it with its workers; the million crossings extrapolated, the fixed cost plus 1e6
+   times the slope (target < 10 min); and the same study with independent roads (a road
+   per case) as information.
 """
 
 from __future__ import annotations
@@ -160,12 +160,26 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
     n = {k: r * configurations for k, r in sizes.items()}
     wall = {k: t.median(k, "wall") for k in commands}
 
+    def costs(prefix="", cores_used=2):
+        """Round by round, (s per case: the slope between the two sizes, s fixed) of the
+        sweeps `prefix` on `cores_used` cores (the two sizes of a round run one after the
+        other: the host's drift over minutes moves both)."""
+        out = []
+        for small, large in zip(t.of(f"{prefix}small {cores_used}", "wall"),
+                                t.of(f"{prefix}large {cores_used}", "wall"), strict=True):
+            slope = (large - small) / (n["large"] - n["small"])
+            out.append((slope, small - slope * n["small"]))
+        return out
+
     def cost(prefix="", cores_used=2):
-        """(s per case: the slope between the two sizes, s fixed) of the sweeps `prefix` on
-        `cores_used` cores."""
-        small, large = wall[f"{prefix}small {cores_used}"], wall[f"{prefix}large {cores_used}"]
-        slope = (large - small) / (n["large"] - n["small"])
-        return slope, small - slope * n["small"]
+        """The median slope and the median fixed cost of `costs`."""
+        rounds = costs(prefix, cores_used)
+        return (statistics.median(s for s, _ in rounds),
+                statistics.median(f for _, f in rounds))
+
+    def million(rounds):
+        """The million's whole command (s) of each round: fixed + 1e6 x slope."""
+        return [fixed + slope * 1e6 for slope, fixed in rounds]
 
     per_case, start_up = cost()
     row(f"vbi sweep, whole command, {n['small']} / {n['large']} cases, 2 cores: wall [s]",
@@ -189,14 +203,18 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
     rss = {k: tree_rss[k] / 2**20 for k in ("small 2", "large 2")}
     row("  peak RSS of it and its worker processes together (sampled every 0.2 s) [MiB]",
         f"{rss['small 2']:.0f} / {rss['large 2']:.0f}")
-    million = start_up + per_case * 1e6
+    two_cores = million(costs())
+    million_s = statistics.median(two_cores)
     row("examples/million.toml (1e6 crossings, common roads), extrapolated, 2 cores [min]",
-        f"{million / 60:.1f}", "< 10", million < 600)
+        f"{million_s / 60:.1f} (rounds {min(two_cores) / 60:.1f} to {max(two_cores) / 60:.1f})",
+        "< 10", million_s < 600)
     if cores >= 2:
-        slope, fixed = cost(cores_used=1)
-        one_core = fixed + slope * 1e6
-        row("  extrapolated on 1 core [min]; 1 core / 2 cores, whole command of the million",
-            f"{one_core / 60:.1f}; {one_core / million:.2f}", ">= 1.8", one_core / million >= 1.8)
+        one_core = million(costs(cores_used=1))
+        ratios = [a / b for a, b in zip(one_core, two_cores, strict=True)]
+        mid = statistics.median(ratios)
+        row("  extrapolated on 1 core [min]; 1 core / 2 cores, whole command of the million, "
+            "paired round by round", f"{statistics.median(one_core) / 60:.1f}; {mid:.2f} "
+            f"(min {min(ratios):.2f})", ">= 1.8", mid >= 1.8)
     per_case, start_up = cost("independent ")
     row("  the same with independent roads (common_roads = false): per case [ms]; 1e6 [min]",
         f"{per_case * 1e3:.2f}; {(start_up + per_case * 1e6) / 60:.1f}")
@@ -214,7 +232,7 @@ def main() -> int:
     # 12.9 and 12.2)
     parser.add_argument("--command-cases", type=int, default=8000,
                         help="cases of the smaller whole-command sweep (the larger: twice)")
-    parser.add_argument("--command-rounds", type=int, default=3)
+    parser.add_argument("--command-rounds", type=int, default=5)
     args = parser.parse_args()
     cores = len(os.sched_getaffinity(0))
     load = os.getloadavg()
