@@ -266,12 +266,14 @@ def sample_tree_rss(path: str, period_s: float = 0.2) -> None:
 
 
 def _sample(root: int, path: str, period_s: float) -> None:
-    """The sampler of `sample_tree_rss`: until its stdin closes (the timed process ends)."""
+    """The sampler of `sample_tree_rss`: until its stdin closes (the timed process ends;
+    its forked workers hold copies of the pipe until they end too) or the timed process is
+    gone without closing it (killed)."""
     import select
     import sys
 
     peak = 0
-    while True:
+    while os.getppid() == root:
         peak = max(peak, tree_rss(root, exclude=os.getpid()))
         ready, _, _ = select.select([sys.stdin], [], [], period_s)
         if ready and not sys.stdin.buffer.read1(1):
