@@ -285,6 +285,38 @@ def test_manifest_records_each_parts_sha256_rows_and_the_shared_schema(tmp_path)
     assert schema[A_W] == "double" and schema["lift_off [-]"] == "bool"
 
 
+def test_a_part_is_the_arrow_table_pyarrow_array_makes_and_imports_no_pandas():
+    """sweep_parts.arrow_table builds the columns from their buffers; pyarrow.array would
+    import pandas (0.3 s of a sweep's start). Same types, values and Parquet bytes as
+    pyarrow.table, for every kind of column a part has: int64 (case), uint64 (seed),
+    float64 with NaN (metrics), bool (lift-off, odd length), str (a class axis, non-ASCII
+    too), and a strided array; mixed objects fall back to pyarrow.array."""
+    script = (
+        "import sys\nimport numpy as np\nimport pyarrow as pa\nimport pyarrow.parquet as pq\n"
+        "from vbi.sweep_parts import arrow_table\n"
+        "n = 13\n"
+        "part = {'case [-]': np.arange(n),\n"
+        "        'road.seed [-]': np.arange(n, dtype=np.uint64) * 2**61,\n"
+        "        'a_w [m/s^2]': np.where(np.arange(n) == 3, np.nan, np.linspace(0, 1, n)),\n"
+        "        'lift_off [-]': np.arange(n) % 3 == 0,\n"
+        "        'road.class [-]': np.array(list('ABCDEABCDEABÄ'), dtype=object),\n"
+        "        'label [-]': np.array(['x%d' % i for i in range(n)]),\n"
+        "        'strided [m]': np.linspace(0, 1, 2 * n)[::2]}\n"
+        "table = arrow_table(part)\n"
+        "print('pandas' in sys.modules)\n"
+        "def written(t):\n"
+        "    sink = pa.BufferOutputStream(); pq.write_table(t, sink); return sink.getvalue()\n"
+        "expected = pa.table({k: np.asarray(v) for k, v in part.items()})\n"
+        "print(table.schema.equals(expected.schema),\n"
+        "      repr(table.to_pylist()) == repr(expected.to_pylist()),  # NaN as NaN\n"
+        "      written(table).equals(written(expected)))\n"
+        "mixed = {'flag [-]': np.array([True, False, None], dtype=object)}\n"
+        "print(arrow_table(mixed).equals(pa.table(mixed)))\n")
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert out.stdout.split() == ["False", "True", "True", "True", "True"], \
+        out.stdout + out.stderr
+
+
 def test_the_manifest_is_rewritten_at_most_every_second_and_once_more_when_a_run_stops(
         reference, tmp_path, monkeypatch):
     """Rewriting it after every part was O(parts^2). Parts written within MANIFEST_SAVE_S

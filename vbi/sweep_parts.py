@@ -130,6 +130,40 @@ class OutputLock:
 
 # --- the part files ----------------------------------------------------------------------
 
+def arrow_table(columns: dict):
+    """The Arrow table of {name: values} (numbers, booleans or strings), each column made
+    from its array's buffers with pyarrow.Array.from_buffers: pyarrow.array would import
+    pandas to look for pandas types first (0.3 s of CPU at a sweep's first part, while
+    its workers want both cores). Other values (an axis of mixed Python objects) go
+    through pyarrow.array."""
+    import pyarrow as pa
+
+    names = list(columns)
+    return pa.Table.from_arrays([arrow_array(np.asarray(columns[n])) for n in names],
+                                names=names)
+
+
+def arrow_array(values: np.ndarray):
+    """One column as pyarrow.array(values) makes it (the same type and values)."""
+    import pyarrow as pa
+
+    values = values.ravel()
+    if values.dtype.kind in "iuf" and values.dtype.byteorder in "=|":
+        return pa.Array.from_buffers(pa.from_numpy_dtype(values.dtype), values.size,
+                                     [None, pa.py_buffer(np.ascontiguousarray(values))])
+    if values.dtype.kind == "b":
+        bits = np.packbits(values, bitorder="little")
+        return pa.Array.from_buffers(pa.bool_(), values.size, [None, pa.py_buffer(bits)])
+    if values.dtype.kind in "OU" and all(type(v) in (str, np.str_) for v in values):
+        encoded = [str(v).encode() for v in values]
+        offsets = np.zeros(values.size + 1, dtype=np.int32)
+        np.cumsum([len(e) for e in encoded], out=offsets[1:])
+        return pa.Array.from_buffers(pa.string(), values.size,
+                                     [None, pa.py_buffer(offsets),
+                                      pa.py_buffer(b"".join(encoded))])
+    return pa.array(values)
+
+
 def arrow_schema(data: bytes) -> list[list[str]]:
     """[[column, Arrow type], ...] of a Parquet file's bytes (reads its footer only)."""
     import pyarrow as pa
@@ -222,16 +256,16 @@ class Parts:
         return {int(c) for c in (self.manifest or {}).get("parts", {})}
 
     def write(self, chunk: int, part):
-        """Write a chunk's table part ({column: values}, or a DataFrame) atomically, then
-        record its sha256 and row count (and, for the first part, the schema all parts
-        share) in the manifest, rewritten if MANIFEST_SAVE_S have passed since the last;
-        the part as an Arrow table (for `Assembly.add`). The columns become an Arrow table
-        directly (pandas' to_parquet converted them one by one: 4.5 ms against 1.5 for a
-        part of 250 cases)."""
+        """Write a chunk's table part ({column: values}, or a DataFrame; `arrow_table`)
+        atomically, then record its sha256 and row count (and, for the first part, the
+        schema all parts share) in the manifest, rewritten if MANIFEST_SAVE_S have passed
+        since the last; the part as an Arrow table (for `Assembly.add`). The columns become
+        an Arrow table directly (pandas' to_parquet converted them one by one: 4.5 ms
+        against 1.5 for a part of 250 cases)."""
         import pyarrow as pa
         import pyarrow.parquet as pq
 
-        table = pa.table({name: np.asarray(part[name]) for name in part})
+        table = arrow_table(part)
         sink = pa.BufferOutputStream()
         pq.write_table(table, sink)
         data = sink.getvalue().to_pybytes()
