@@ -260,3 +260,47 @@ def test_reproduce_writes_everything_or_leaves_the_old_folder_untouched(tmp_path
     row = find(done["rows"], "A", PAPER_EI)
     assert row["realisations"] == 2
     assert sorted(p.name for p in tmp_path.iterdir()) == ["figures"]
+
+
+@pytest.mark.parametrize("other_thread, method", [(False, "fork"), (True, "forkserver")])
+def test_jobs_give_the_one_process_metrics_forked_only_where_that_is_safe(monkeypatch,
+                                                                         other_thread,
+                                                                         method):
+    """run_cases(jobs=2) starts its processes from vbi.processes.context, as the sweep
+    does: forked from a process that runs no other Python thread (and has not started
+    numba's thread pool), else from a forkserver (a thread of the caller's, a notebook's,
+    could hold a lock a forked child would wait on for ever). Either way the metrics are
+    those of one process, exactly."""
+    import multiprocessing
+    import threading
+
+    from vbi import processes, reproduce
+
+    if method == "forkserver" and "forkserver" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no forkserver here")
+    if not processes.FORK:
+        method = "forkserver"
+    used = []
+    chosen = processes.context
+
+    def recorded(preload):
+        mp_context = chosen(preload)
+        used.append(mp_context.get_start_method())
+        return mp_context
+
+    monkeypatch.setattr(reproduce, "context", recorded)
+    cases = [Case(road_class, 4e9, seed, 0.0) for road_class in ("A", "C") for seed in (0, 1)]
+    alone = run_cases(cases, progress=False)
+    release = threading.Event()
+    waiting = threading.Thread(target=release.wait)
+    if other_thread:
+        waiting.start()
+    try:
+        if not other_thread and not processes.can_fork():  # an earlier test left a thread
+            method = "forkserver"  # (or started numba's pool) in this test process
+        together = run_cases(cases, jobs=2, progress=False)
+    finally:
+        release.set()
+    assert used == [method]
+    assert together == alone
+    assert len({m["driver seat|a_w"] for m in alone}) == len(cases)  # four distinct cases

@@ -15,7 +15,7 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from vbi import __version__, batch, road, study
+from vbi import __version__, batch, processes, road, study
 from vbi.cli import main
 from vbi.crossing import Crossing
 from vbi.errors import InputError
@@ -246,7 +246,7 @@ def test_chunks_run_in_worker_processes_give_the_same_table(reference, tmp_path,
     """A large study's chunks run whole in a pool of worker processes (sweep.chunk_
     processes, forced here for the 48 cases in 16 chunks): the table is the thread path's,
     bit for bit, whatever order the parts come back in; forked from the sweep's process
-    (sweep.FORK, Linux) unless another Python thread runs in it (or numba's thread pool
+    (processes.FORK, Linux) unless another Python thread runs in it (or numba's thread pool
     was started), else from a forkserver (both in fresh processes: test_sweep_faults.py's
     caller-output test)."""
     import threading
@@ -258,7 +258,7 @@ def test_chunks_run_in_worker_processes_give_the_same_table(reference, tmp_path,
     path, table, _ = reference
     monkeypatch.setattr(sweep, "PROCESS_MIN_CASES", 1)
     monkeypatch.setattr(sweep, "_cores", lambda: 2)
-    monkeypatch.setattr(sweep, "FORK", fork)
+    monkeypatch.setattr(processes, "FORK", fork)
     assert sweep.chunk_processes(study.load(path)) == 2
     started = []
     start = sweep.start_processes
@@ -270,7 +270,7 @@ def test_chunks_run_in_worker_processes_give_the_same_table(reference, tmp_path,
 
     monkeypatch.setattr(sweep, "start_processes", recorded)
     out = tmp_path / "results.parquet"
-    if not sweep._can_fork():  # an earlier test here left a thread (Dask's offload thread)
+    if not processes.can_fork():  # an earlier test here left a thread (Dask's offload thread)
         method = "forkserver"  # or started numba's thread pool
     release = threading.Event()
     waiting = threading.Thread(target=release.wait)

@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from vbi import road, study, sweep, sweep_cluster, sweep_parts
+from vbi import processes, road, study, sweep, sweep_cluster, sweep_parts
 from vbi.cli import main
 from vbi.crossing import Crossing
 from vbi.errors import InputError
@@ -576,7 +576,7 @@ def test_worker_processes_do_not_write_the_callers_output_again(tmp_path, numba_
     done = subprocess.run([sys.executable, "-c", script, "sweep", str(study_file), "--out",
                            str(out)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    method = "fork" if sweep.FORK and not numba_threads else "forkserver"
+    method = "fork" if processes.FORK and not numba_threads else "forkserver"
     assert f"start method {method}\n" in done.stderr
     assert done.stdout.count("printed before the sweep") == 1, done.stdout
     assert done.stdout.count(f"wrote {out}") == 1, done.stdout

@@ -18,7 +18,6 @@ within 0.2 % of the Euler-Bernoulli beam at 4 modes).
 from __future__ import annotations
 
 import math
-import multiprocessing
 import os
 import shutil
 import sys
@@ -31,6 +30,7 @@ from . import comfort
 from .crossing import Crossing
 from .errors import InputError
 from .params import Scenario
+from .processes import context
 from .progress import progress_bar
 from .result import output_names
 from .study_cases import (
@@ -103,7 +103,8 @@ def crossing_metrics(case: Case) -> dict:
 
 
 def run_cases(cases, jobs: int = 1, progress: bool = True) -> list[dict]:
-    """crossing_metrics of each case, in order; `jobs` processes; tqdm bar on stderr."""
+    """crossing_metrics of each case, in order; `jobs` processes (vbi.processes.context:
+    forked where that is safe); tqdm bar on stderr."""
     bar = progress_bar(total=len(cases), desc="crossings", unit="run", disable=not progress,
                        smoothing=0.1)
     try:
@@ -113,7 +114,7 @@ def run_cases(cases, jobs: int = 1, progress: bool = True) -> list[dict]:
                 out.append(crossing_metrics(case))
                 bar.update()
             return out
-        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        with context(["vbi.reproduce"]).Pool(jobs) as pool:
             out = []
             for metrics in pool.imap(crossing_metrics, cases, chunksize=16):
                 out.append(metrics)

@@ -422,53 +422,17 @@ def _chunk_in_process(chunk: int):
     return (chunk, *run_chunk(_STUDY, chunk, 1, _TEMPLATES))
 
 
-#: fork the worker processes (Linux): they inherit this process's imports, kernel modules
-#: and numba's CPU target, set up by the validation. From a forkserver each worker took
-#: 0.6 s to start and 0.7 s more for its first chunk (numba's first dispatch); the 8000
-#: cases of bench_sweep.py's whole command on 2 cores: 4.0 against 4.6 s wall (median of
-#: 8 paired runs, farm-bench)
-FORK = sys.platform.startswith("linux")
-
-
-def _can_fork() -> bool:
-    """FORK, and this process runs no other Python thread (a caller's could hold a lock
-    that a child would wait on for ever) and has not started numba's thread pool (GNU
-    OpenMP's cannot run in a forked child: "fork() called from a process already using
-    GNU OpenMP")."""
-    import threading
-
-    import numba
-
-    if not FORK or threading.active_count() > 1:
-        return False
-    try:
-        numba.threading_layer()  # a ValueError until the pool is started
-    except ValueError:
-        return True
-    return False
-
-
 def start_processes(study, processes: int):
     """A pool of `processes` worker processes for the study's chunks, started after the
-    sweep validated the study. Forked if `_can_fork`: numpy's BLAS pool re-forms itself in
-    a child, the sweep's own threads start later (its progress bar), numba's thread pool
-    only in a worker, and multiprocessing flushes stdout and stderr before it forks; each
-    child closes its copy of the output lock (`_adopt`). Otherwise from a forkserver that
-    imports vbi.sweep."""
-    import multiprocessing
+    sweep validated the study (vbi.processes.context: forked if that is safe; the sweep's
+    own threads start later, its progress bar, and numba's thread pool only in a worker),
+    each closing its copy of the output lock (`_adopt`)."""
     from concurrent.futures import ProcessPoolExecutor
 
-    if _can_fork():
-        context = multiprocessing.get_context("fork")
-    elif "forkserver" in multiprocessing.get_all_start_methods():
-        context = multiprocessing.get_context("forkserver")
-        # the server imports vbi.sweep, not the caller's __main__; each worker imports that
-        # as multiprocessing does: a script calling vbi.cli.main needs a __name__ guard
-        context.set_forkserver_preload(["vbi.sweep"])
-    else:
-        context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(processes, mp_context=context, initializer=_adopt,
-                               initargs=(study,))
+    from .processes import context
+
+    pool = ProcessPoolExecutor(processes, mp_context=context(["vbi.sweep"]),
+                               initializer=_adopt, initargs=(study,))
     for _ in range(processes):  # start them now (the pool starts them at a first task)
         pool.submit(int)
     return pool
