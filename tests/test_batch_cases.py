@@ -121,6 +121,46 @@ def test_metrics_of_one_call_are_each_case_alone_bit_for_bit(four):
     np.testing.assert_array_equal(batch.integrate(kernel, apart, together=False), together)
 
 
+def test_a_configurations_realisations_are_grouped_without_comparing_them(monkeypatch):
+    """Cases made from one Crossing by with_road_seed share its grid, parameters, bridge
+    array and output points in memory (batch.memory_classes: one class); batch.run groups
+    them for the lanes and the static peaks comparing only each class's first case, and
+    the groups, the representatives and the metrics are those found by comparing every
+    case. A Crossing built anew for the same scenario is another class (other memory) and
+    is still found alike by the comparison; another speed is another grid."""
+    base = Scenario()
+    template, softer = Crossing(base), Crossing(base.replace(**{"bridge.EI": 4e9}))
+    crossings = [template, Crossing(base.replace(**{"vehicle.speed_kmh": 54.0}))]
+    crossings += [template.with_road_seed(base.replace(**{"road.seed": s})) for s in (5, 6)]
+    crossings += [softer.with_road_seed(base.replace(**{"bridge.EI": 4e9, "road.seed": s}))
+                  for s in (7, 8, 9)]
+    crossings += [Crossing(base), softer]
+    cases = batch.cases_of(crossings)
+    classes = batch.memory_classes(cases)
+    assert len(set(classes)) == 4  # the template's; the other speed; softer's; the anew one
+    assert classes[0] == classes[2] == classes[3] and classes[4] == classes[5] == classes[8]
+    assert classes[7] != classes[0]
+    kernel = template.kernel
+    packed = batch.pack(cases, roads_joined=False)
+    compared = []
+    first_alike = batch._first_alike
+
+    def counted(keys, arrays):
+        compared.append(len(keys))
+        return first_alike(keys, arrays)
+
+    monkeypatch.setattr(batch, "_first_alike", counted)
+    static = batch._static_representatives(kernel, packed, classes)
+    groups = batch._lane_groups(kernel, packed, classes)
+    assert compared == [4, 4]  # the classes' first cases only
+    np.testing.assert_array_equal(static, batch._static_representatives(kernel, packed))
+    np.testing.assert_array_equal(static, [0, 1, 0, 0, 4, 4, 4, 0, 4])
+    assert groups == batch._lane_groups(kernel, packed)
+    assert groups == ([[0, 2, 3, 4], [5, 6, 7, 8]], [1])
+    np.testing.assert_array_equal(batch.integrate(kernel, packed, True, classes),
+                                  batch.integrate(kernel, batch.pack(cases), True))
+
+
 def test_only_cases_that_can_share_a_call_are_grouped():
     base = Scenario()
     same = [Crossing(base.replace(**{"road.class": c})) for c in "ABCDEAB"]

@@ -251,6 +251,36 @@ def pack(crossings, roads_joined: bool = True) -> tuple:
             np.zeros((len(cases), n_metrics)), np.zeros(len(cases), dtype=np.int64))
 
 
+def memory_classes(cases) -> list:
+    """A class per Case: equal for Cases that hold the same time grid, parameter and bridge
+    arrays (the same objects) and output points in the same memory (a configuration's
+    realisations, made by Crossing.with_road_seed, share them; each Case's output points
+    are its own view), with the same contact law and road table length, start and step.
+    Cases of a class are alike for `_static_representatives` and `_lane_groups` with
+    nothing to compare (the Cases are alive, so the same object or memory holds the same
+    numbers); only the first of each class is compared with the others."""
+    def memory(a):
+        interface = a.__array_interface__
+        return (interface["data"][0], interface["shape"], interface["strides"],
+                interface["typestr"])
+    return [(id(c.time), id(c.params), id(c.bridge), memory(c.probes), bool(c.unilateral),
+             c.road.size, float(c.road[0]), float(c.road[1])) for c in cases]
+
+
+def _heads(classes, n: int) -> tuple[list[int], np.ndarray]:
+    """(the first case of each class, in order; for each case the position of its class's
+    first in that list); every case a class of its own when classes is None."""
+    if classes is None:
+        return list(range(n)), np.arange(n)
+    positions, heads, of = {}, [], np.empty(n, dtype=np.int64)
+    for i, c in enumerate(classes):
+        if c not in positions:
+            positions[c] = len(heads)
+            heads.append(i)
+        of[i] = positions[c]
+    return heads, of
+
+
 def _first_alike(keys, arrays) -> np.ndarray:
     """For each case the first case of the same key (hashable, cheap) whose arrays (a tuple
     per case, compared exactly: the time grid, shapes) are equal to its own."""
@@ -283,26 +313,30 @@ def _grid_key(time) -> tuple:
     return time.size, time[0], time[-1], time[time.size // 2]
 
 
-def _static_representatives(kernel, arguments) -> np.ndarray:
+def _static_representatives(kernel, arguments, classes=None) -> np.ndarray:
     """For each case of packed arguments the first case of the same time grid, parameters,
     bridge array, output points and contact law: its static deflection peaks are this
     case's (kernel.static_peaks reads nothing else), computed once for all of them (a
-    study's road realisations and classes: a fifth of a case's time in the kernel)."""
+    study's road realisations and classes: a fifth of a case's time in the kernel).
+    classes: `memory_classes` of the cases, if known (only each class's first compared)."""
     params, probes, probe_start, unilateral = (arguments[4], arguments[7], arguments[8],
                                                arguments[12])
     times, bridges = _slices(arguments)
+    heads, of = _heads(classes, len(params))
     keys = [(_grid_key(times[i]), params[i].tobytes(), bridges[i].tobytes(),
              probes[probe_start[i]:probe_start[i + 1]].tobytes(),
-             bool(bonded(kernel, unilateral[i]))) for i in range(len(params))]
-    return _first_alike(keys, [(t,) for t in times])
+             bool(bonded(kernel, unilateral[i]))) for i in heads]
+    first = _first_alike(keys, [(times[i],) for i in heads])
+    return np.array(heads, dtype=np.int64)[first][of]
 
 
-def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
+def _lane_groups(kernel, arguments, classes=None) -> tuple[list[list[int]], list[int]]:
     """Cases of packed arguments that one call of the kernel's rk4_bonded_cases can take
     together, in groups of 2 to kernel.CASES (in order), and the rest, one by one: bonded
     tyres on the same time grid, SHARED_PARAMETERS (the motion and the contacts' offsets),
     bridge mode shapes (the bridge arrays but for omega^2 and damping), output points,
-    sampling rate and state size, and road tables of one length, start and step."""
+    sampling rate and state size, and road tables of one length, start and step.
+    classes: `memory_classes` of the cases, if known (only each class's first compared)."""
     (_, _, _, state_start, params, _, _, probes, probe_start, roads, road_start, _,
      unilateral, _, fs_hz) = arguments[:15]
     if not hasattr(kernel, "rk4_bonded_cases"):
@@ -311,20 +345,25 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
     times, bridges = _slices(arguments)
     header = kernel.HEADER
     is_bonded = [bool(bonded(kernel, u)) for u in unilateral]
-    together = [i for i in range(len(params)) if is_bonded[i]]
-    shapes = [bridges[i][header + 2 * int(bridges[i][1]):] for i in together]
+    heads, of = _heads(classes, len(params))
+    bonded_heads = [i for i in heads if is_bonded[i]]  # a class shares its contact law
+    shapes = [bridges[i][header + 2 * int(bridges[i][1]):] for i in bonded_heads]
     keys = []
-    for i in together:
+    for i in bonded_heads:
         road = _road(roads, road_start, i)
         keys.append((_grid_key(times[i]), params[i, shared].tobytes(),
                      bridges[i][:header].tobytes(), shapes[len(keys)].size,
                      probes[probe_start[i]:probe_start[i + 1]].tobytes(), fs_hz[i],
                      state_start[i + 1] - state_start[i], road.size, road[0], road[1]))
-    first = _first_alike(keys, [(times[i], shape) for i, shape in zip(together, shapes,
+    first = _first_alike(keys, [(times[i], shape) for i, shape in zip(bonded_heads, shapes,
                                                                           strict=True)])
+    # a class's first case (its position among the heads) -> the first case alike to it
+    group_of = {int(of[i]): bonded_heads[first[position]]
+                for position, i in enumerate(bonded_heads)}
     alike = {}
-    for position, i in enumerate(together):
-        alike.setdefault(first[position], []).append(i)
+    for i in range(len(params)):
+        if is_bonded[i]:
+            alike.setdefault(group_of[int(of[i])], []).append(i)
     groups = []
     alone = [i for i in range(len(params)) if not is_bonded[i]]
     for members in alike.values():
@@ -343,14 +382,14 @@ def _lane_groups(kernel, arguments) -> tuple[list[list[int]], list[int]]:
 TOGETHER_MIN_CASES = 200
 
 
-def integrate(kernel, arguments, together: bool | None = None) -> np.ndarray:
+def integrate(kernel, arguments, together: bool | None = None, classes=None) -> np.ndarray:
     """The kernel's crossing_metrics for each case of packed arguments (those of its
     rk4_batch, the same numbers; crossing_metrics_bonded for bonded tyres where the model
     has the fused loop; crossing_metrics_bonded_cases for up to CASES bonded cases that
     can share a call, `_lane_groups`, if together; None: for TOGETHER_MIN_CASES cases or
     more), on numba.get_num_threads() threads, one call at a time per thread (the kernels
     run without the GIL); the metrics array, or SimulationError naming the first failed
-    case.
+    case. classes: the cases' `memory_classes`, if known (`run` knows them).
     Threads rather than rk4_batch's prange: the parallel loop's first compilation links
     and re-optimises every kernel it calls (15 to 30 s per model, cold), and this path
     never compiles it; nor the general loop, for bonded tyres."""
@@ -358,7 +397,7 @@ def integrate(kernel, arguments, together: bool | None = None) -> np.ndarray:
      probe_start, roads, road_start, limits, unilateral, sos, fs_hz, weighted, metrics,
      failed) = arguments
 
-    first = _static_representatives(kernel, arguments)
+    first = _static_representatives(kernel, arguments, classes)
 
     def case_of(i):
         n_modes = (state_start[i + 1] - state_start[i]) // 2 - kernel.N_VEHICLE
@@ -403,7 +442,7 @@ def integrate(kernel, arguments, together: bool | None = None) -> np.ndarray:
 
     if together is None:
         together = len(params) >= TOGETHER_MIN_CASES
-    groups, alone = (_lane_groups(kernel, arguments) if together
+    groups, alone = (_lane_groups(kernel, arguments, classes) if together
                      else ([], list(range(len(params)))))
     work = [(in_one_call, g) for g in groups] + [(one, i) for i in alone]
     _map(lambda item: item[0](item[1]), work, min(numba.get_num_threads(), len(work)))
@@ -459,7 +498,7 @@ def run(crossings, groups=tuple(METRIC_GROUPS), together: bool | None = None
         group = [cases[i] for i in indices]
         try:
             values[indices] = integrate(group[0].module, pack(group, roads_joined=False),
-                                        together)
+                                        together, memory_classes(group))
         except SimulationError as e:
             e.case = indices[e.case]  # its index among `crossings`
             raise
