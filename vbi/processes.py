@@ -8,10 +8,10 @@ from __future__ import annotations
 import sys
 
 #: fork the worker processes (Linux): they inherit this process's imports, kernel modules
-#: and numba's CPU target, set up by the validation. From a forkserver each worker took
-#: 0.6 s to start and 0.7 s more for its first chunk (numba's first dispatch); the 8000
-#: cases of bench_sweep.py's whole command on 2 cores: 4.0 against 4.6 s wall (median of
-#: 8 paired runs, farm-bench)
+#: and numba's CPU target (a sweep's validation has set them up). From a forkserver a
+#: sweep's worker took 0.6 s to start and 0.7 s more for its first chunk (numba's first
+#: dispatch); the 8000 cases of bench_sweep.py's whole command on 2 cores: 4.0 against
+#: 4.6 s wall (median of 8 paired runs, farm-bench)
 FORK = sys.platform.startswith("linux")
 
 

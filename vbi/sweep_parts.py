@@ -147,10 +147,10 @@ def arrow_array(values: np.ndarray):
     """One column as pyarrow.array(values) makes it (the same type and values)."""
     import pyarrow as pa
 
-    values = values.ravel()
+    values = values.ravel()  # contiguous (a copy of a strided array)
     if values.dtype.kind in "iuf" and values.dtype.byteorder in "=|":
         return pa.Array.from_buffers(pa.from_numpy_dtype(values.dtype), values.size,
-                                     [None, pa.py_buffer(np.ascontiguousarray(values))])
+                                     [None, pa.py_buffer(values)])
     if values.dtype.kind == "b":
         bits = np.packbits(values, bitorder="little")
         return pa.Array.from_buffers(pa.bool_(), values.size, [None, pa.py_buffer(bits)])
