@@ -51,7 +51,7 @@ CROSSING_TARGET = 1.5  # one default crossing / the kernel alone
 CROSSING_DTS = (1e-3, 1e-4)  # s
 BASELINE_DT = 1e-3  # s: the vbi run the SciPy baselines are compared with
 AGREEMENT = 1e-10  # C vs kernel: max |difference| / peak
-#: C variants that each do one thing the generated kernel's way (bench/c/half_car_rk4.c)
+#: C variants that each do one thing the generated kernel's way (bench/c/rk4_core.h)
 C_VARIANTS = {
     "SERIAL_SHAPES": "shapes: sin + cos per contact and instant, serial recurrence",
     "SERIAL_SUMS": "modal loops apart, one accumulator per sum, no vectors",
@@ -64,8 +64,9 @@ CLI = Path(PYTHON).parent / "vbi"
 ROOT = HERE.parent
 
 rows = []  # (section, measure, value, target, verdict)
-LIB = None  # the C reference, once built (None: no C compiler)
-VARIANTS = {}  # its profiling variants, by -D switch
+LIB = None  # the half car's C reference, once built (None: no C compiler)
+LIBS = {}  # every model's C reference, by model
+VARIANTS = {}  # the half car's profiling variants, by -D switch
 
 
 def row(section, measure, value, target="-", verdict="info"):
@@ -82,9 +83,12 @@ def load_average() -> float:
     return os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
 
 
-def scenario(road="C", dt=1e-3, modes=4) -> Scenario:
-    """The paper's scenario (half car at 72 km/h over the 100 m bridge), varied."""
-    return Scenario().replace(**{"road.class": road, "run.dt": dt, "bridge.modes": modes})
+def scenario(road="C", dt=1e-3, modes=4, model=None) -> Scenario:
+    """The paper's scenario (half car at 72 km/h over the 100 m bridge), varied (`model`:
+    another library vehicle, with its defaults)."""
+    vehicle = {} if model is None else {"vehicle.model": model}
+    return Scenario().replace(**{"road.class": road, "run.dt": dt, "bridge.modes": modes,
+                                 **vehicle})
 
 
 def last_line(text: str) -> str:
@@ -163,7 +167,7 @@ def environment():
 
 def set_up():
     """Load (or compile) the kernels once; build the C reference."""
-    global LIB
+    global LIB, LIBS
     start = time.perf_counter()
     vbi.Crossing(scenario("C", 1e-3)).run()
     row("0", "warm-up: first crossing (numba cache load or compile), wall",
@@ -173,11 +177,13 @@ def set_up():
         return
     start = time.perf_counter()
     folder = tempfile.mkdtemp(prefix="vbi-bench-c-")
-    LIB = c_reference.build(folder=folder)
-    row("0", f"C reference built: {c_reference.compiler_version()} "
-        f"{' '.join(c_reference.CFLAGS)}", f"{time.perf_counter() - start:.2f} s")
+    LIBS = {model: c_reference.build(model, folder=folder) for model in c_reference.MODELS}
+    LIB = LIBS["half_car"]
+    row("0", f"C references built ({', '.join(c_reference.MODELS)}): "
+        f"{c_reference.compiler_version()} {' '.join(c_reference.CFLAGS)}",
+        f"{time.perf_counter() - start:.2f} s")
     for define in C_VARIANTS:
-        VARIANTS[define] = c_reference.build((define,), folder=folder)
+        VARIANTS[define] = c_reference.build("half_car", (define,), folder=folder)
 
 
 def kernel_against_c():
@@ -188,10 +194,11 @@ def kernel_against_c():
         crossings[n] = c
         calls[f"kernel {n}"] = rk4_call(c)
         if LIB is not None:
-            calls[f"C {n}"] = c_reference.rk4_call(LIB, c_reference.c_inputs(c))
+            calls[f"C {n}"] = c_reference.rk4_call(LIB, c_reference.c_inputs(LIB, c))
         if n in VARIANT_MODES:
             for define, lib in VARIANTS.items():
-                calls[f"{define} {n}"] = c_reference.rk4_call(lib, c_reference.c_inputs(c))
+                calls[f"{define} {n}"] = c_reference.rk4_call(lib,
+                                                              c_reference.c_inputs(lib, c))
     t = timing.paired(calls, rounds=ROUNDS)
     cost = {}
     for n in STEP_MODES:
@@ -228,23 +235,54 @@ def kernel_against_c():
             f"<= {AGREEMENT:g}", verdict(worst <= AGREEMENT))
 
 
-def agreement(crossing, modes_by_block=False) -> float:
+def every_model_against_c():
+    """Each library model's kernel against its own hand-written C, per RK4 step at
+    n = 4, 16, 64 (class C, dt STEP_DT), all interleaved in one paired timing; and the
+    two's agreement on class C at n = 4."""
+    from vbi.kernels import available_models
+
+    others = [m for m in available_models() if m != "half_car"]
+    for model in others:
+        if model not in LIBS:
+            row("1", f"{model}: no hand-written C ({c_reference.WITHOUT_C.get(model, '-')})",
+                "-")
+    if not LIBS:
+        return
+    models = [m for m in others if m in LIBS]
+    crossings, calls = {}, {}
+    for model in models:
+        for n in STEP_MODES:
+            c = vbi.Crossing(scenario("C", STEP_DT, n, model))
+            crossings[model, n] = c
+            calls[f"kernel {model} {n}"] = rk4_call(c)
+            calls[f"C {model} {n}"] = c_reference.rk4_call(LIBS[model],
+                                                           c_reference.c_inputs(LIBS[model], c))
+    t = timing.paired(calls, rounds=ROUNDS)
+    for model in models:
+        ratios = [t.ratio(f"kernel {model} {n}", f"C {model} {n}") for n in STEP_MODES]
+        c_ns = [t.median(f"C {model} {n}") / (crossings[model, n].time.size - 1) * 1e9
+                for n in STEP_MODES]
+        row("1", f"{model}: kernel / C per RK4 step at n = "
+            f"{', '.join(map(str, STEP_MODES))} (C {', '.join(f'{ns:.0f}' for ns in c_ns)} ns)",
+            ", ".join(f"{mid:.2f} ({low:.2f})" for low, mid in ratios), f"<= {STEP_TARGET}",
+            verdict(max(mid for _, mid in ratios) <= STEP_TARGET))
+    worst = {model: agreement(vbi.Crossing(scenario("C", model=model)), lib=LIBS[model])
+             for model in models}
+    model = max(worst, key=worst.get)
+    row("1", f"C vs kernel, max |diff| / peak, class C, n 4, each of the {len(models)} "
+        f"(largest: {model})", f"{worst[model]:.1e}", f"<= {AGREEMENT:g}",
+        verdict(worst[model] <= AGREEMENT))
+
+
+def agreement(crossing, modes_by_block=False, lib=None) -> float:
     """max over history columns of max |kernel - C| / max |kernel|; with modes_by_block the
     modal columns are measured against the largest of their kind (q, q', q'') instead
     (the high modes' q'' is a small residual of much larger terms): tests/test_c_reference.py."""
-    inputs = c_reference.c_inputs(crossing)
-    kernel, c = c_reference.histories(inputs), c_reference.histories(inputs)
-    states, accelerations, outputs = kernel
-    forces = np.zeros((inputs.time.size, len(crossing.kernel.OUTPUT_NAMES)))
-    crossing.kernel.rk4(inputs.time, inputs.state0, crossing.params, crossing.bridge_array,
-                        crossing.road, crossing.state_limits(), False,
-                        np.ones(crossing.kernel.N_CONTACTS), np.full((1, 4), 0.0), states,
-                        accelerations, forces)
-    outputs[:, :2] = forces
-    nv_, nq_ = crossing.kernel.N_VEHICLE, states.shape[1] // 2
-    outputs[:, 2] = crossing.bridge.deflection([crossing.bridge.length / 2],
-                                               states[:, nv_:nq_])[:, 0]
-    c_reference.rk4(LIB, inputs, *c)
+    lib = LIB if lib is None else lib
+    inputs = c_reference.c_inputs(lib, crossing)
+    kernel, _ = c_reference.kernel_histories(crossing, inputs)
+    c = c_reference.histories(inputs)
+    c_reference.rk4(lib, inputs, *c)
     nv = crossing.kernel.N_VEHICLE
     nq = nv + crossing.n_modes
     worst = 0.0
@@ -606,6 +644,7 @@ def traffic_per_vehicle():
 SECTIONS = (
     ("0", "set-up: kernels warm, C reference built", set_up),
     ("1", "the generated kernel against the hand-written C, per RK4 step", kernel_against_c),
+    ("1", "every library model's kernel against its own hand-written C", every_model_against_c),
     ("2", "one crossing end to end against the kernel alone", crossing_against_kernel),
     ("3", "against scipy solve_ivp", against_scipy),
     ("4", "start-up: vbi simulate and import vbi in fresh processes", command_line),

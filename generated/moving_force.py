@@ -1,4 +1,4 @@
-# vbi-generated: sha256=175577686b0ce28762086135515c9e6eb31e03b51dc0e404852e80d518a2bfe8
+# vbi-generated: sha256=ee07df9e413b9b732a4a4d15deeabc4391806e32b4b7df3ed54959afbeb25dfa
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "175577686b0ce28762086135515c9e6eb31e03b51dc0e404852e80d518a2bfe8"
+INPUT_HASH = "ee07df9e413b9b732a4a4d15deeabc4391806e32b4b7df3ed54959afbeb25dfa"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1
@@ -802,7 +802,7 @@ def _rk4_general(time, state0, params, bridge, road, limits, unilateral, contact
 
 
 # --- LANES float64 in one vector register, for the fused RK4 loop ---------------------
-# The fused loop takes the modes LANES at a time, as bench/c/half_car_rk4.c does with GNU
+# The fused loop takes the modes LANES at a time, as bench/c/rk4_core.h does with GNU
 # C vectors: numba leaves LLVM's SLP vectoriser off (numba issue 8705) and its loop
 # vectoriser does not vectorise a sum without reassociation, so the modal loops are
 # written on this type. +, -, * and / with a Lanes or a number on either side, lane by
@@ -1097,7 +1097,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     state at the next stage and its share of the next stage's contact sums. The same
     equations as _evaluate (the same generated terms).
 
-    Written for speed (as bench/c/half_car_rk4.c): the four stages written out (no branch
+    Written for speed (as bench/c/rk4_core.h): the four stages written out (no branch
     on the stage inside a loop); the vehicle's state in locals; the modes LANES at a time on
     the Lanes vector type, padded with modes of zero shape and rate that stay exactly 0,
     each sum kept as LANES partial sums added in a fixed order (vectorised without
@@ -1127,6 +1127,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     qdd = numpy.zeros(npad)
     scale = numpy.zeros(npad)
     dscale = numpy.zeros(npad)
+    # the modes' state limits, padded with 0 (a padded mode stays exactly 0: within them)
+    limit_q = numpy.zeros(npad)
+    limit_qd = numpy.zeros(npad)
     for j in range(n_modes):
         omega2[j] = bridge[HEADER + j]
         damping[j] = bridge[HEADER + n_all + j]
@@ -1134,6 +1137,8 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         xqd[j] = state0[nq + N_VEHICLE + j]
         scale[j] = bridge[3]
         dscale[j] = bridge[3] * (j + 1) * numpy.pi / L
+        limit_q[j] = limits[N_VEHICLE + j]
+        limit_qd[j] = limits[nq + N_VEHICLE + j]
     # mode shapes at the contacts at the start, middle and end of a step, from rows first,
     # middle, final: phi under contact k (row + k), phi' (row + N_CONTACTS + k); first and
     # final swap (the end of a step is the start of the next)
@@ -1297,10 +1302,12 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
             _store(xqd, j, rate)
 
         bad = False
-        for j in range(n_modes):
-            bad = bad | (not (abs(xq[j]) <= limits[N_VEHICLE + j]))
-            bad = bad | (not (abs(xqd[j]) <= limits[nq + N_VEHICLE + j]))
-        if bad:
+        # the modes LANES at a time: 1.0 in a lane where a mode is past its limit (or NaN)
+        beyond = _splat(0.0)
+        for j in range(0, npad, LANES):
+            beyond = _beyond(beyond, _load(xq, j), _load(limit_q, j))
+            beyond = _beyond(beyond, _load(xqd, j), _load(limit_qd, j))
+        if bad or _total(beyond) != 0.0:
             return s + 1
         first, final = final, first
     return -1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=90cb09226b49a8a4e896401cbe11f05b8999e127582e1c55bb8867da27a20229
+# vbi-generated: sha256=66ef161ff045994e1dda5b36c1bc38cda6124ad94da0343f205d7e9dec679555
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "90cb09226b49a8a4e896401cbe11f05b8999e127582e1c55bb8867da27a20229"
+INPUT_HASH = "66ef161ff045994e1dda5b36c1bc38cda6124ad94da0343f205d7e9dec679555"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

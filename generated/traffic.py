@@ -1,4 +1,4 @@
-# vbi-generated: sha256=3fc830c8b90da5d14e61b6ce43f1e1a3c5e2e3a0404b35b39861fb875bb06f56
+# vbi-generated: sha256=ca953117386a4b212b489f6e2e2e3f7640767b392492112f060bbddf4e5ba0a1
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with fastmath.py.j2, trig.py.j2, bridge_road.py.j2)
@@ -92,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "3fc830c8b90da5d14e61b6ce43f1e1a3c5e2e3a0404b35b39861fb875bb06f56"
+INPUT_HASH = "ca953117386a4b212b489f6e2e2e3f7640767b392492112f060bbddf4e5ba0a1"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

@@ -201,3 +201,33 @@ def test_the_fused_loop_is_the_general_loop_for_bonded_tyres(bridge):
     direct = run(kernel.rk4, *contact)
     for a, b in zip(dispatched, direct, strict=True):
         assert np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("entry", ["last mode", "last mode rate", "NaN bound"])
+def test_the_fused_loop_stops_at_the_first_state_past_its_limit(entry):
+    """rk4_bonded checks the modes against their limits LANES at a time, over modes padded
+    to a multiple of LANES: with 7 modes (one padded group) and one bound on the last
+    mode's position or rate set to a third of that entry's peak in a free run, it returns
+    the first step whose state is past it, found in the free run's history; a NaN bound
+    stops it at step 1 (NaN is never within)."""
+    crossing = Crossing(Scenario().replace(**{"road.class": "C", "bridge.modes": 7}))
+    kernel, time, state0 = crossing.kernel, crossing.time, crossing.initial_state()
+    nq = state0.size // 2
+
+    def run(limits):
+        histories = (np.zeros((time.size, state0.size)), np.zeros((time.size, nq)),
+                     np.zeros((time.size, len(kernel.OUTPUT_NAMES))))
+        failed = kernel.rk4_bonded(time, state0, crossing.params, crossing.bridge_array,
+                                   crossing.road, limits, *histories)
+        return failed, histories[0]
+
+    free_limits = crossing.state_limits()
+    failed, states = run(free_limits)
+    assert failed == -1
+    column = {"last mode": nq - 1, "last mode rate": 2 * nq - 1, "NaN bound": 2 * nq - 1}[entry]
+    limits = free_limits.copy()
+    limits[column] = np.nan if entry == "NaN bound" else np.abs(states[:, column]).max() / 3
+    expected = 1 if entry == "NaN bound" else \
+        int(np.argmax(np.abs(states[:, column]) > limits[column]))
+    assert expected >= 1
+    assert run(limits)[0] == expected
