@@ -22,7 +22,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
 from .guards import ModelError
-from .lagrange import group_terms
+from .lagrange import group_terms, simplify_coefficient, spring_dampers
 from .provenance import TEMPLATES, input_hash, traffic_hash
 from .system import Derived, derive, on_a_given_surface
 
@@ -185,8 +185,7 @@ def kernel_context(derived: Derived) -> dict:
     variables = sorted(set().union(*(e.free_symbols for e in accelerations))
                        - set(derived.parameters) - set(inverse), key=str)
     mass = derived.mass
-    vehicle = [_vehicle_form(e, mass, r, variables, inverse)
-               for r, e in enumerate(accelerations[:nv])]
+    vehicle = _linked_rows(derived, accelerations[:nv], variables, inverse)
     for q, e in zip(model.coordinates, vehicle, strict=True):
         if e.free_symbols & set(contact_accelerations):
             raise ModelError(f"{model.name}: the equation of {q[0]} holds the beam's "
@@ -382,6 +381,41 @@ def _vehicle_form(acceleration, mass, row, variables, inverse):
     if mass.is_diagonal():
         return group_terms(acceleration * mass[row, row], variables) / mass[row, row]
     return group_terms(acceleration, variables, inverse)
+
+
+def _linked_rows(derived, accelerations, variables, inverse):
+    """The vehicle's accelerations as sum_j G_rj force_j + the rest of row r: force_j the
+    spring-dampers' link forces (lagrange.spring_dampers, written unexpanded so that the
+    joint CSE evaluates each once for every row it loads), G = -M^-1 (dl/dq)^T, and the
+    rest (tyres, inputs: -M^-1 of the residuals less the links' loads) grouped as
+    _vehicle_form groups a row."""
+    model, mass = derived.model, derived.mass
+    coordinates = [c[0] for c in model.coordinates]
+    speeds = [c[1] for c in model.coordinates]
+    _, potential, dissipation = model.energies(derived.surfaces)
+    links = spring_dampers(potential, dissipation, coordinates, speeds)
+    if not links:
+        return [_vehicle_form(e, mass, r, variables, inverse)
+                for r, e in enumerate(accelerations)]
+    nv, n_rows = len(coordinates), len(derived.residuals)
+    forces = [sp.Dummy(f"link_force_{j}") for j in range(len(links))]
+
+    def loads(values):  # the links' terms of the residuals, sum_j force_j dl_j/dq
+        return [sp.Add(*[f * sp.diff(e, q) for f, (_, e) in zip(values, links, strict=True)])
+                for q in coordinates]
+
+    solved = derived.solved_accelerations(loads(forces) + [sp.S.Zero] * (n_rows - nv),
+                                          inverse)
+    rests = derived.solved_accelerations(
+        [sp.expand(e - load) for e, load in zip(derived.residuals, loads(
+            [f for f, _ in links]), strict=False)] + derived.residuals[nv:], inverse)
+    rows = []
+    for r in range(nv):
+        gains = [simplify_coefficient(sp.diff(solved[r], f).xreplace(inverse))
+                 for f in forces]
+        rows.append(sp.Add(*[g * f for g, (f, _) in zip(gains, links, strict=True)])
+                    + _vehicle_form(rests[r], mass, r, variables, inverse))
+    return rows
 
 
 def _modal_split(modal, phis, dphis, loop_symbols, variables):

@@ -168,3 +168,49 @@ def vanishes(expr, points: int = 2) -> bool:
         if not value.is_Rational or value != 0:
             return False
     return True
+
+
+def spring_dampers(potential, dissipation, coordinates, speeds) -> list:
+    """The vehicle's spring-dampers, read off its energies: [(force, elongation)] with
+    force = k l(q) + c l(q') for each term k l^2 / 2 of V and c l'^2 / 2 of R whose l is
+    linear in the coordinates (its constant, an unstretched length, dropped), a spring
+    and a dashpot on the same l (up to sign) made one link; a lone dashpot has k = 0.
+
+    A link's generalized force is -force dl/dq: the kernels evaluate each link's force
+    once and load the coordinates with it, as a hand-written code does, instead of the
+    expanded rows of M^-1 K and M^-1 C (the generated code's form stays an identity:
+    whatever is not a link stays in the rest of each row)."""
+    to_coordinates = dict(zip(speeds, coordinates, strict=True))
+    to_speeds = dict(zip(coordinates, speeds, strict=True))
+
+    def squares(expr, symbols):
+        found = []
+        for term in sp.Add.make_args(sp.expand(expr, multinomial=False, power_base=False,
+                                               power_exp=False, log=False)):
+            powers = [f for f in sp.Mul.make_args(term)
+                      if f.is_Pow and f.exp == 2 and f.base.free_symbols & set(symbols)]
+            if len(powers) != 1:
+                continue
+            base, coefficient = powers[0].base, term / powers[0]
+            if coefficient.free_symbols & set(symbols):
+                continue
+            base = sp.expand(base)
+            homogeneous = base - base.xreplace({s: sp.S.Zero for s in symbols})
+            if any(sp.diff(homogeneous, s).free_symbols & set(symbols) for s in symbols):
+                continue  # not linear
+            found.append((2 * coefficient, homogeneous))
+        return found
+
+    springs = squares(potential, coordinates)
+    dashpots = [(c, m.xreplace(to_coordinates)) for c, m in squares(dissipation, speeds)]
+    links = []
+    for k, elongation in springs:
+        damping = sp.S.Zero
+        for i, (c, m) in enumerate(dashpots):
+            if sp.expand(m - elongation) == 0 or sp.expand(m + elongation) == 0:
+                damping = c
+                del dashpots[i]
+                break
+        links.append((k, damping, elongation))
+    links += [(sp.S.Zero, c, m) for c, m in dashpots]
+    return [(k * e + c * e.xreplace(to_speeds), e) for k, c, e in links]

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ee07df9e413b9b732a4a4d15deeabc4391806e32b4b7df3ed54959afbeb25dfa
+# vbi-generated: sha256=95001283d1217c930f71012df11186c1a1d2892f080ed74246269175c827e03c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "ee07df9e413b9b732a4a4d15deeabc4391806e32b4b7df3ed54959afbeb25dfa"
+INPUT_HASH = "95001283d1217c930f71012df11186c1a1d2892f080ed74246269175c827e03c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=bdf32636fc0541f6e77d95ca7ea3abd764572a7bf106c4ffc53c0b0841c08762
+# vbi-generated: sha256=aaf28759048354a66c8cf27ad1fd16d4a9debb729a983768bec146e131089709
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "bdf32636fc0541f6e77d95ca7ea3abd764572a7bf106c4ffc53c0b0841c08762"
+INPUT_HASH = "aaf28759048354a66c8cf27ad1fd16d4a9debb729a983768bec146e131089709"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

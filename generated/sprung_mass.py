@@ -1,4 +1,4 @@
-# vbi-generated: sha256=95e7078b61df19509a16eaaa616f2c7b6e852f1501ce0cb6fd6a891fd70dd39c
+# vbi-generated: sha256=09ad00df875f6c067a7411ac1743bd67d846a64f93fe87a73d2087a1004d9d1a
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "95e7078b61df19509a16eaaa616f2c7b6e852f1501ce0cb6fd6a891fd70dd39c"
+INPUT_HASH = "09ad00df875f6c067a7411ac1743bd67d846a64f93fe87a73d2087a1004d9d1a"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

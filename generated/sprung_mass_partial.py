@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f71b8094bde75ff60efb322f8f5c9b367cccac5557bdc8d62b07b565aa338959
+# vbi-generated: sha256=a9e5114f7c8c135b667991c248517ac2a4f39e61148f63b8fef5cd2b30c3eede
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "f71b8094bde75ff60efb322f8f5c9b367cccac5557bdc8d62b07b565aa338959"
+INPUT_HASH = "a9e5114f7c8c135b667991c248517ac2a4f39e61148f63b8fef5cd2b30c3eede"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
