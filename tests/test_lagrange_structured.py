@@ -14,6 +14,7 @@ from vbi.derivation.lagrange import (
     group_terms,
     shift_to_equilibrium,
     simplify_coefficient,
+    spring_dampers,
     static_equilibrium,
     vanishes,
 )
@@ -147,3 +148,22 @@ def test_hoist_parameters_lifts_every_parameter_only_subexpression_and_keeps_the
     assert len({v for _, v in constants if v == k1 * k2}) <= 1
     # no parameters: nothing is hoisted
     assert hoist_parameters(exprs, (), "term_") == (exprs, [])
+
+
+def test_spring_dampers_are_the_squares_of_linear_elongations_and_their_loads_are_the_energys():
+    """V = k1 (x - y)^2 / 2 + k2 (y + a)^2 / 2 + g m x + k3 x^2 y^2, R = c1 (y' - x')^2 / 2
+    + c (x')^2 / 2: three links, k1 (x - y) + c1 (x' - y') (spring and dashpot on one
+    elongation up to sign), k2 y (the unstretched length a dropped) and the lone dashpot
+    c x'; not the quartic term. Their loads sum_j force_j dl_j/dq are dV/dq + dR/dq' less
+    what is not a link (gravity, the quartic, the constant k2 a), exactly."""
+    X, Y, Xd, Yd = sp.symbols("X Y Xd Yd", real=True)
+    c1 = sp.Symbol("c1", positive=True)
+    V = k1 * (X - Y) ** 2 / 2 + k2 * (Y + a) ** 2 / 2 + g * m * X + k3 * X ** 2 * Y ** 2
+    R = c1 * (Yd - Xd) ** 2 / 2 + c * Xd ** 2 / 2
+    links = spring_dampers(V, R, [X, Y], [Xd, Yd])
+    forces = {sp.expand(e): sp.expand(f) for f, e in links}
+    assert forces == {X - Y: sp.expand(k1 * (X - Y) + c1 * (Xd - Yd)), Y: k2 * Y, X: c * Xd}
+    for q, qd in ((X, Xd), (Y, Yd)):
+        loads = sum(f * sp.diff(e, q) for f, e in links)
+        rest = sp.diff(V, q) + sp.diff(R, qd) - loads
+        assert sp.expand(rest - sp.diff(g * m * X + k3 * X ** 2 * Y ** 2 + k2 * a * Y, q)) == 0
