@@ -78,6 +78,25 @@ def worst_relative(a, b, columns=None):
     return (np.abs(a - b).max(axis=0) / peak).max()
 
 
+def assert_agree_by_kind(crossing, kernel, c, failed):
+    """Both ran to the end; the vehicle's columns and the outputs of the C within 1e-10 of
+    their own peaks from the kernel's; the modal coordinates, rates and accelerations within
+    1e-10 of the largest of their kind."""
+    assert failed == (-1, -1)
+    nv = crossing.kernel.N_VEHICLE
+    nq = nv + crossing.n_modes
+    (states, accelerations, outputs), (states_c, accelerations_c, outputs_c) = kernel, c
+    vehicle = list(range(nv))
+    if nv:
+        assert worst_relative(states, states_c, vehicle + [nq + j for j in vehicle]) < 1e-10
+        assert worst_relative(accelerations, accelerations_c, vehicle) < 1e-10
+    assert worst_relative(outputs, outputs_c) < 1e-10
+    for a, b in ((states[:, nv:nq], states_c[:, nv:nq]),
+                 (states[:, nq + nv:], states_c[:, nq + nv:]),
+                 (accelerations[:, nv:], accelerations_c[:, nv:])):
+        assert np.abs(a - b).max() / np.abs(a).max() < 1e-10
+
+
 @pytest.mark.parametrize("road", ["A", "C"])
 def test_c_reference_matches_the_kernel_on_the_papers_scenario(lib, road):
     """The paper's scenario (4 modes, dt 1e-3 s), class A (the default) and C: every
@@ -96,19 +115,7 @@ def test_each_models_c_reference_matches_its_kernel(libs, model):
     their kind, as at 64 modes below)."""
     scenario = Scenario().replace(**{"vehicle.model": model, "road.class": "C",
                                      "bridge.modes": 5})
-    crossing, kernel, c, failed = both(libs[model], scenario)
-    assert failed == (-1, -1)
-    nv, nq = crossing.kernel.N_VEHICLE, crossing.kernel.N_VEHICLE + 5
-    (states, accelerations, outputs), (states_c, accelerations_c, outputs_c) = kernel, c
-    vehicle = list(range(nv))
-    if nv:
-        assert worst_relative(states, states_c, vehicle + [nq + j for j in vehicle]) < 1e-10
-        assert worst_relative(accelerations, accelerations_c, vehicle) < 1e-10
-    assert worst_relative(outputs, outputs_c) < 1e-10
-    for a, b in ((states[:, nv:nq], states_c[:, nv:nq]),
-                 (states[:, nq + nv:], states_c[:, nq + nv:]),
-                 (accelerations[:, nv:], accelerations_c[:, nv:])):
-        assert np.abs(a - b).max() / np.abs(a).max() < 1e-10
+    assert_agree_by_kind(*both(libs[model], scenario))
 
 
 def test_c_reference_matches_the_kernel_at_64_modes(lib):
@@ -117,18 +124,7 @@ def test_c_reference_matches_the_kernel_at_64_modes(lib):
     kind (in the high, quasi-static modes q_j'' is the small residual of terms up to 300
     times larger, so its own peak would measure that cancellation, not the C)."""
     scenario = Scenario().replace(**{"road.class": "C", "run.dt": 2.5e-4, "bridge.modes": 64})
-    crossing, kernel, c, failed = both(lib, scenario)
-    assert failed == (-1, -1)
-    nv, nq = crossing.kernel.N_VEHICLE, crossing.kernel.N_VEHICLE + 64
-    (states, accelerations, outputs), (states_c, accelerations_c, outputs_c) = kernel, c
-    vehicle = list(range(nv))
-    assert worst_relative(states, states_c, vehicle + [nq + j for j in vehicle]) < 1e-10
-    assert worst_relative(accelerations, accelerations_c, vehicle) < 1e-10
-    assert worst_relative(outputs, outputs_c) < 1e-10
-    for a, b in ((states[:, nv:nq], states_c[:, nv:nq]),
-                 (states[:, nq + nv:], states_c[:, nq + nv:]),
-                 (accelerations[:, nv:], accelerations_c[:, nv:])):
-        assert np.abs(a - b).max() / np.abs(a).max() < 1e-10
+    assert_agree_by_kind(*both(lib, scenario))
 
 
 @pytest.mark.parametrize("model", c_reference.MODELS)
