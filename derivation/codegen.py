@@ -24,7 +24,7 @@ from sympy.printing.numpy import NumPyPrinter
 from .guards import ModelError
 from .lagrange import group_terms, simplify_coefficient, spring_dampers
 from .provenance import TEMPLATES, input_hash, traffic_hash
-from .system import Derived, derive, on_a_given_surface
+from .system import Derived, derive, on_a_given_surface, road_symbols
 
 log = logging.getLogger("vbi.derivation")
 
@@ -185,7 +185,8 @@ def kernel_context(derived: Derived) -> dict:
     variables = sorted(set().union(*(e.free_symbols for e in accelerations))
                        - set(derived.parameters) - set(inverse), key=str)
     mass = derived.mass
-    vehicle = _linked_rows(derived, accelerations[:nv], variables, inverse)
+    tyres = _tyre_forces(derived, variables)
+    vehicle = _linked_rows(derived, accelerations[:nv], variables, inverse, tyres)
     for q, e in zip(model.coordinates, vehicle, strict=True):
         if e.free_symbols & set(contact_accelerations):
             raise ModelError(f"{model.name}: the equation of {q[0]} holds the beam's "
@@ -199,7 +200,8 @@ def kernel_context(derived: Derived) -> dict:
     # a mass riding on the surface: contact_load_k = load_k(A = 0) - sum_l M_kl A_l, with
     # A_l = sum_j phi_j(xi_l) q_j'' the beam's acceleration under contact l
     masses = [[-sp.diff(f, A) for A in contact_accelerations] for f in loads]
-    loads = [group_terms(f.xreplace({A: sp.S.Zero for A in contact_accelerations}), variables)
+    loads = [_tyre_form(group_terms(f.xreplace({A: sp.S.Zero for A in contact_accelerations}),
+                                    variables), tyres, variables)
              for f in loads]
     if any(m.free_symbols & (loop_symbols | set(contact_accelerations)) for row in masses
            for m in row) or any(f.free_symbols & set(contact_accelerations) for f in moments):
@@ -383,19 +385,53 @@ def _vehicle_form(acceleration, mass, row, variables, inverse):
     return group_terms(acceleration, variables, inverse)
 
 
-def _linked_rows(derived, accelerations, variables, inverse):
+def _tyre_forces(derived, variables) -> list:
+    """[(F_k, its contact's inputs)] for each tyre contact k: the tyre force (the output
+    tyre_force_k, grouped) and the symbols only it brings into the equations (the road's
+    height and slope and the beam's sums under contact k)."""
+    sums = derived.beam.sums
+    tyres = []
+    for k, contact in enumerate(derived.model.contacts):
+        if contact.tyre is None:
+            continue
+        r, dr, ddr = road_symbols(k + 1)
+        inputs = {r, dr, ddr} | {sums[name][k] for name in sums}
+        tyres.append((group_terms(derived.outputs[f"tyre_force_{k + 1}"], variables), inputs))
+    return tyres
+
+
+def _tyre_form(expr, tyres, variables):
+    """expr as sum_k alpha_k F_k + the rest, where it holds tyre k's inputs only through its
+    force F_k (alpha_k = d expr / d r_k over d F_k / d r_k; the rest then free of those
+    inputs): the joint CSE evaluates each tyre force once for the axle's row and the
+    contact's load, as a hand-written code does. Else expr as it is."""
+    factored, rest = [], expr
+    for force, inputs in tyres:
+        if not expr.free_symbols & inputs:
+            continue
+        road = next(s for s in inputs if s.name.startswith("r_"))
+        alpha = simplify_coefficient(sp.diff(rest, road) / sp.diff(force, road))
+        remainder = group_terms(sp.expand(rest - alpha * force), variables)
+        if alpha == 0 or remainder.free_symbols & inputs:
+            return expr
+        factored.append(alpha * force)
+        rest = remainder
+    return sp.Add(*factored) + rest if factored else expr
+
+
+def _linked_rows(derived, accelerations, variables, inverse, tyres):
     """The vehicle's accelerations as sum_j G_rj force_j + the rest of row r: force_j the
     spring-dampers' link forces (lagrange.spring_dampers, written unexpanded so that the
     joint CSE evaluates each once for every row it loads), G = -M^-1 (dl/dq)^T, and the
     rest (tyres, inputs: -M^-1 of the residuals less the links' loads) grouped as
-    _vehicle_form groups a row."""
+    _vehicle_form groups a row, its tyre forces factored out (_tyre_form)."""
     model, mass = derived.model, derived.mass
     coordinates = [c[0] for c in model.coordinates]
     speeds = [c[1] for c in model.coordinates]
     _, potential, dissipation = model.energies(derived.surfaces)
     links = spring_dampers(potential, dissipation, coordinates, speeds)
     if not links:
-        return [_vehicle_form(e, mass, r, variables, inverse)
+        return [_tyre_form(_vehicle_form(e, mass, r, variables, inverse), tyres, variables)
                 for r, e in enumerate(accelerations)]
     nv, n_rows = len(coordinates), len(derived.residuals)
     forces = [sp.Dummy(f"link_force_{j}") for j in range(len(links))]
@@ -413,8 +449,9 @@ def _linked_rows(derived, accelerations, variables, inverse):
     for r in range(nv):
         gains = [simplify_coefficient(sp.diff(solved[r], f).xreplace(inverse))
                  for f in forces]
+        rest = _vehicle_form(rests[r], mass, r, variables, inverse)
         rows.append(sp.Add(*[g * f for g, (f, _) in zip(gains, links, strict=True)])
-                    + _vehicle_form(rests[r], mass, r, variables, inverse))
+                    + _tyre_form(rest, tyres, variables))
     return rows
 
 

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a5832d9f3b7ae1b87e9d79b562425fa9f94d7725761524200b876131eb71f6f7
+# vbi-generated: sha256=233d09c1df921de5a1fccc4efe512fe50fe7ef8f99a753e0a9affa8bb92a0a20
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "a5832d9f3b7ae1b87e9d79b562425fa9f94d7725761524200b876131eb71f6f7"
+INPUT_HASH = "233d09c1df921de5a1fccc4efe512fe50fe7ef8f99a753e0a9affa8bb92a0a20"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2
@@ -385,9 +385,13 @@ def _constants(params):
     g = params[25]
 
     term_shared_0 = 1.0/(J)
-    term_shared_1 = d1*m_s1
-    term_shared_2 = d2*m_s2
-    term_shared_3 = g/(b1 + b2)
+    term_shared_1 = 1.0/(m_t1)
+    term_shared_2 = d1*m_s1
+    term_shared_3 = d2*m_s2
+    term_shared_4 = g/(b1 + b2)
+    term_shared_5 = term_shared_4*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_shared_2 - term_shared_3)
+    term_shared_6 = 1.0/(m_t2)
+    term_shared_7 = term_shared_4*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_shared_2 + term_shared_3)
     term_const_0 = -1/m_a
     term_const_1 = -d2
     term_const_2 = -b2
@@ -397,14 +401,16 @@ def _constants(params):
     term_const_6 = -b1*term_shared_0
     term_const_7 = 1.0/(m_s1)
     term_const_8 = 1.0/(m_s2)
-    term_const_9 = 1.0/(m_t1)
+    term_const_9 = term_shared_1
     term_const_10 = -k_t1
     term_const_11 = -c_t1
-    term_const_12 = 1.0/(m_t2)
-    term_const_13 = -k_t2
-    term_const_14 = -c_t2
-    term_const_15 = -term_shared_3*(b1*m_t1 + b2*m_a + b2*m_s1 + b2*m_s2 + b2*m_t1 + term_shared_1 - term_shared_2)
-    term_const_16 = -term_shared_3*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - term_shared_1 + term_shared_2)
+    term_const_12 = term_shared_5
+    term_const_13 = -term_shared_1*term_shared_5
+    term_const_14 = term_shared_6
+    term_const_15 = -k_t2
+    term_const_16 = -c_t2
+    term_const_17 = term_shared_7
+    term_const_18 = -term_shared_6*term_shared_7
     lift_term_shared_0 = d1*m_s1
     lift_term_shared_1 = d2*m_s2
     lift_term_shared_2 = g/(b1 + b2)
@@ -429,7 +435,7 @@ def _constants(params):
     out_term_const_3 = -k_t2
     out_term_const_4 = -c_t2
     out_term_const_5 = out_term_shared_2*(b1*m_a + b1*m_s1 + b1*m_s2 + b1*m_t2 + b2*m_t2 - out_term_shared_0 + out_term_shared_1)
-    return (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
+    return (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -702,7 +708,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
+    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -743,31 +749,23 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (132 operations)
+    # vehicle accelerations and mode-independent terms (100 operations)
     term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
     term_1 = c2*(term_const_2*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_2*theta + y_a - y_t2)
     term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
     term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
     term_4 = Lambda_1*c_t1
-    term_5 = Lambda_1*k_t1
-    term_6 = dr_1*u_dot
-    term_7 = slope_1*u_dot
-    term_8 = Lambda_2*c_t2
-    term_9 = Lambda_2*k_t2
-    term_10 = dr_2*u_dot
-    term_11 = slope_2*u_dot
-    term_12 = Lambda_1**2
-    term_13 = term_12*term_const_11
-    term_14 = Lambda_2**2
-    term_15 = term_14*term_const_14
+    term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+    term_6 = Lambda_2*c_t2
+    term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
     dxdt[nq + 0] = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
     dxdt[nq + 1] = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
     dxdt[nq + 2] = term_2*term_const_7
     dxdt[nq + 3] = term_3*term_const_8
-    dxdt[nq + 4] = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-    dxdt[nq + 5] = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-    contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-    contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+    dxdt[nq + 4] = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+    dxdt[nq + 5] = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+    contact_load_1 = -Lambda_1*term_5
+    contact_load_2 = -Lambda_2*term_7
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
@@ -1450,7 +1448,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
+    (u0, v, a, m_a, J, m_s1, m_s2, m_t1, m_t2, b1, b2, d1, d2, k1, k2, k_t1, k_t2, k_s1, k_s2, c1, c2, c_t1, c_t2, c_s1, c_s2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, term_const_14, term_const_15, term_const_16, term_const_17, term_const_18, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1624,25 +1622,17 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
         accelerations[s, 0] = vehicle_acceleration_0
         accelerations[s, 1] = vehicle_acceleration_1
         accelerations[s, 2] = vehicle_acceleration_2
@@ -1741,25 +1731,17 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1832,25 +1814,17 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1923,25 +1897,17 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
@@ -2113,22 +2079,24 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     term_const_14 = _lanes(constants_0[40], constants_1[40], constants_2[40], constants_3[40])
     term_const_15 = _lanes(constants_0[41], constants_1[41], constants_2[41], constants_3[41])
     term_const_16 = _lanes(constants_0[42], constants_1[42], constants_2[42], constants_3[42])
-    lift_term_const_0 = _lanes(constants_0[43], constants_1[43], constants_2[43], constants_3[43])
-    lift_term_const_1 = _lanes(constants_0[44], constants_1[44], constants_2[44], constants_3[44])
-    lift_term_const_2 = _lanes(constants_0[45], constants_1[45], constants_2[45], constants_3[45])
-    lift_term_const_3 = _lanes(constants_0[46], constants_1[46], constants_2[46], constants_3[46])
-    lift_term_const_4 = _lanes(constants_0[47], constants_1[47], constants_2[47], constants_3[47])
-    lift_term_const_5 = _lanes(constants_0[48], constants_1[48], constants_2[48], constants_3[48])
-    lift_term_const_6 = _lanes(constants_0[49], constants_1[49], constants_2[49], constants_3[49])
-    lift_term_const_7 = _lanes(constants_0[50], constants_1[50], constants_2[50], constants_3[50])
-    lift_term_const_8 = _lanes(constants_0[51], constants_1[51], constants_2[51], constants_3[51])
-    lift_term_const_9 = _lanes(constants_0[52], constants_1[52], constants_2[52], constants_3[52])
-    out_term_const_0 = _lanes(constants_0[53], constants_1[53], constants_2[53], constants_3[53])
-    out_term_const_1 = _lanes(constants_0[54], constants_1[54], constants_2[54], constants_3[54])
-    out_term_const_2 = _lanes(constants_0[55], constants_1[55], constants_2[55], constants_3[55])
-    out_term_const_3 = _lanes(constants_0[56], constants_1[56], constants_2[56], constants_3[56])
-    out_term_const_4 = _lanes(constants_0[57], constants_1[57], constants_2[57], constants_3[57])
-    out_term_const_5 = _lanes(constants_0[58], constants_1[58], constants_2[58], constants_3[58])
+    term_const_17 = _lanes(constants_0[43], constants_1[43], constants_2[43], constants_3[43])
+    term_const_18 = _lanes(constants_0[44], constants_1[44], constants_2[44], constants_3[44])
+    lift_term_const_0 = _lanes(constants_0[45], constants_1[45], constants_2[45], constants_3[45])
+    lift_term_const_1 = _lanes(constants_0[46], constants_1[46], constants_2[46], constants_3[46])
+    lift_term_const_2 = _lanes(constants_0[47], constants_1[47], constants_2[47], constants_3[47])
+    lift_term_const_3 = _lanes(constants_0[48], constants_1[48], constants_2[48], constants_3[48])
+    lift_term_const_4 = _lanes(constants_0[49], constants_1[49], constants_2[49], constants_3[49])
+    lift_term_const_5 = _lanes(constants_0[50], constants_1[50], constants_2[50], constants_3[50])
+    lift_term_const_6 = _lanes(constants_0[51], constants_1[51], constants_2[51], constants_3[51])
+    lift_term_const_7 = _lanes(constants_0[52], constants_1[52], constants_2[52], constants_3[52])
+    lift_term_const_8 = _lanes(constants_0[53], constants_1[53], constants_2[53], constants_3[53])
+    lift_term_const_9 = _lanes(constants_0[54], constants_1[54], constants_2[54], constants_3[54])
+    out_term_const_0 = _lanes(constants_0[55], constants_1[55], constants_2[55], constants_3[55])
+    out_term_const_1 = _lanes(constants_0[56], constants_1[56], constants_2[56], constants_3[56])
+    out_term_const_2 = _lanes(constants_0[57], constants_1[57], constants_2[57], constants_3[57])
+    out_term_const_3 = _lanes(constants_0[58], constants_1[58], constants_2[58], constants_3[58])
+    out_term_const_4 = _lanes(constants_0[59], constants_1[59], constants_2[59], constants_3[59])
+    out_term_const_5 = _lanes(constants_0[60], constants_1[60], constants_2[60], constants_3[60])
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -2298,25 +2266,17 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
         _store2(accelerations, s, CASES * 0, vehicle_acceleration_0)
         _store2(accelerations, s, CASES * 1, vehicle_acceleration_1)
         _store2(accelerations, s, CASES * 2, vehicle_acceleration_2)
@@ -2416,25 +2376,17 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -2508,25 +2460,17 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -2600,25 +2544,17 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         term_2 = c_s1*(d1*theta_dot + y_a_dot - y_s1_dot) + k_s1*(d1*theta + y_a - y_s1)
         term_3 = c_s2*(term_const_1*theta_dot + y_a_dot - y_s2_dot) + k_s2*(term_const_1*theta + y_a - y_s2)
         term_4 = Lambda_1*c_t1
-        term_5 = Lambda_1*k_t1
-        term_6 = dr_1*u_dot
-        term_7 = slope_1*u_dot
-        term_8 = Lambda_2*c_t2
-        term_9 = Lambda_2*k_t2
-        term_10 = dr_2*u_dot
-        term_11 = slope_2*u_dot
-        term_12 = Lambda_1**2
-        term_13 = term_12*term_const_11
-        term_14 = Lambda_2**2
-        term_15 = term_14*term_const_14
+        term_5 = Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + slope_1*term_4*u_dot + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot + term_const_12
+        term_6 = Lambda_2*c_t2
+        term_7 = Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + slope_2*term_6*u_dot + term_6*velocity_2 + term_const_15*y_t2 + term_const_16*y_t2_dot + term_const_17
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0 + term_2*term_const_0 + term_3*term_const_0
         vehicle_acceleration_1 = term_0*term_const_6 + term_1*term_const_4 + term_2*term_const_5 + term_3*term_const_3
         vehicle_acceleration_2 = term_2*term_const_7
         vehicle_acceleration_3 = term_3*term_const_8
-        vehicle_acceleration_4 = term_0*term_const_9 + term_const_9*(c_t1*term_6 + deflection_1*term_5 + k_t1*r_1 + term_4*term_7 + term_4*velocity_1 + term_const_10*y_t1 + term_const_11*y_t1_dot)
-        vehicle_acceleration_5 = term_1*term_const_12 + term_const_12*(c_t2*term_10 + deflection_2*term_9 + k_t2*r_2 + term_11*term_8 + term_8*velocity_2 + term_const_13*y_t2 + term_const_14*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_10 + Lambda_1*term_6*term_const_11 + Lambda_1*term_const_15 + deflection_1*term_12*term_const_10 + term_13*term_7 + term_13*velocity_1 + term_4*y_t1_dot + term_5*y_t1
-        contact_load_2 = Lambda_2*r_2*term_const_13 + Lambda_2*term_10*term_const_14 + Lambda_2*term_const_16 + deflection_2*term_14*term_const_13 + term_11*term_15 + term_15*velocity_2 + term_8*y_t2_dot + term_9*y_t2
+        vehicle_acceleration_4 = term_0*term_const_9 + term_5*term_const_9 + term_const_13
+        vehicle_acceleration_5 = term_1*term_const_14 + term_7*term_const_14 + term_const_18
+        contact_load_1 = -Lambda_1*term_5
+        contact_load_2 = -Lambda_2*term_7
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=76cd5de14c4a17daab7ea9a9eaa2d309755902749a098fe1c5150f49f11d1e56
+# vbi-generated: sha256=f00fce9667eebeb309ba16825b0d523e563ae858562ec4d812124cd7855b132b
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "76cd5de14c4a17daab7ea9a9eaa2d309755902749a098fe1c5150f49f11d1e56"
+INPUT_HASH = "f00fce9667eebeb309ba16825b0d523e563ae858562ec4d812124cd7855b132b"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2
@@ -321,19 +321,25 @@ def _constants(params):
     g = params[17]
 
     term_shared_0 = 1.0/(J)
-    term_shared_1 = g/(b1 + b2)
+    term_shared_1 = 1.0/(m_t1)
+    term_shared_2 = g/(b1 + b2)
+    term_shared_3 = term_shared_2*(b1*m_t1 + b2*m_a + b2*m_t1)
+    term_shared_4 = 1.0/(m_t2)
+    term_shared_5 = term_shared_2*(b1*m_a + b1*m_t2 + b2*m_t2)
     term_const_0 = -1/m_a
     term_const_1 = -b2
     term_const_2 = b2*term_shared_0
     term_const_3 = -b1*term_shared_0
-    term_const_4 = 1.0/(m_t1)
+    term_const_4 = term_shared_1
     term_const_5 = -k_t1
     term_const_6 = -c_t1
-    term_const_7 = 1.0/(m_t2)
-    term_const_8 = -k_t2
-    term_const_9 = -c_t2
-    term_const_10 = -term_shared_1*(b1*m_t1 + b2*m_a + b2*m_t1)
-    term_const_11 = -term_shared_1*(b1*m_a + b1*m_t2 + b2*m_t2)
+    term_const_7 = term_shared_3
+    term_const_8 = -term_shared_1*term_shared_3
+    term_const_9 = term_shared_4
+    term_const_10 = -k_t2
+    term_const_11 = -c_t2
+    term_const_12 = term_shared_5
+    term_const_13 = -term_shared_4*term_shared_5
     lift_term_shared_0 = g/(b1 + b2)
     lift_term_shared_1 = lift_term_shared_0*(b1*m_t1 + b2*m_a + b2*m_t1)
     lift_term_shared_2 = lift_term_shared_0*(b1*m_a + b1*m_t2 + b2*m_t2)
@@ -354,7 +360,7 @@ def _constants(params):
     out_term_const_3 = -k_t2
     out_term_const_4 = -c_t2
     out_term_const_5 = out_term_shared_0*(b1*m_a + b1*m_t2 + b2*m_t2)
-    return (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
+    return (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -619,7 +625,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
+    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -656,23 +662,17 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (94 operations)
+    # vehicle accelerations and mode-independent terms (66 operations)
     term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
     term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-    term_2 = Lambda_1*c_t1
-    term_3 = Lambda_1*k_t1
-    term_4 = dr_1*u_dot
-    term_5 = Lambda_2*c_t2
-    term_6 = Lambda_2*k_t2
-    term_7 = dr_2*u_dot
-    term_8 = Lambda_1**2
-    term_9 = Lambda_2**2
+    term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+    term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
     dxdt[nq + 0] = term_0*term_const_0 + term_1*term_const_0
     dxdt[nq + 1] = term_0*term_const_3 + term_1*term_const_2
-    dxdt[nq + 2] = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-    dxdt[nq + 3] = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-    contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-    contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+    dxdt[nq + 2] = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+    dxdt[nq + 3] = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+    contact_load_1 = -Lambda_1*term_2
+    contact_load_2 = -Lambda_2*term_3
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
@@ -1349,7 +1349,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
+    (u0, v, a, m_a, J, m_t1, m_t2, b1, b2, k1, k2, c1, c2, k_t1, k_t2, c_t1, c_t2, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, term_const_6, term_const_7, term_const_8, term_const_9, term_const_10, term_const_11, term_const_12, term_const_13, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, lift_term_const_5, lift_term_const_6, lift_term_const_7, lift_term_const_8, lift_term_const_9, out_term_const_0, out_term_const_1, out_term_const_2, out_term_const_3, out_term_const_4, out_term_const_5, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1502,20 +1502,14 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_2 = road_slope_start_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
         accelerations[s, 0] = vehicle_acceleration_0
         accelerations[s, 1] = vehicle_acceleration_1
         accelerations[s, 2] = vehicle_acceleration_2
@@ -1593,20 +1587,14 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_2 = road_slope_mid_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1662,20 +1650,14 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_2 = road_slope_mid_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1731,20 +1713,14 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         dr_2 = road_slope_end_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
@@ -1885,22 +1861,24 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     term_const_9 = _lanes(constants_0[27], constants_1[27], constants_2[27], constants_3[27])
     term_const_10 = _lanes(constants_0[28], constants_1[28], constants_2[28], constants_3[28])
     term_const_11 = _lanes(constants_0[29], constants_1[29], constants_2[29], constants_3[29])
-    lift_term_const_0 = _lanes(constants_0[30], constants_1[30], constants_2[30], constants_3[30])
-    lift_term_const_1 = _lanes(constants_0[31], constants_1[31], constants_2[31], constants_3[31])
-    lift_term_const_2 = _lanes(constants_0[32], constants_1[32], constants_2[32], constants_3[32])
-    lift_term_const_3 = _lanes(constants_0[33], constants_1[33], constants_2[33], constants_3[33])
-    lift_term_const_4 = _lanes(constants_0[34], constants_1[34], constants_2[34], constants_3[34])
-    lift_term_const_5 = _lanes(constants_0[35], constants_1[35], constants_2[35], constants_3[35])
-    lift_term_const_6 = _lanes(constants_0[36], constants_1[36], constants_2[36], constants_3[36])
-    lift_term_const_7 = _lanes(constants_0[37], constants_1[37], constants_2[37], constants_3[37])
-    lift_term_const_8 = _lanes(constants_0[38], constants_1[38], constants_2[38], constants_3[38])
-    lift_term_const_9 = _lanes(constants_0[39], constants_1[39], constants_2[39], constants_3[39])
-    out_term_const_0 = _lanes(constants_0[40], constants_1[40], constants_2[40], constants_3[40])
-    out_term_const_1 = _lanes(constants_0[41], constants_1[41], constants_2[41], constants_3[41])
-    out_term_const_2 = _lanes(constants_0[42], constants_1[42], constants_2[42], constants_3[42])
-    out_term_const_3 = _lanes(constants_0[43], constants_1[43], constants_2[43], constants_3[43])
-    out_term_const_4 = _lanes(constants_0[44], constants_1[44], constants_2[44], constants_3[44])
-    out_term_const_5 = _lanes(constants_0[45], constants_1[45], constants_2[45], constants_3[45])
+    term_const_12 = _lanes(constants_0[30], constants_1[30], constants_2[30], constants_3[30])
+    term_const_13 = _lanes(constants_0[31], constants_1[31], constants_2[31], constants_3[31])
+    lift_term_const_0 = _lanes(constants_0[32], constants_1[32], constants_2[32], constants_3[32])
+    lift_term_const_1 = _lanes(constants_0[33], constants_1[33], constants_2[33], constants_3[33])
+    lift_term_const_2 = _lanes(constants_0[34], constants_1[34], constants_2[34], constants_3[34])
+    lift_term_const_3 = _lanes(constants_0[35], constants_1[35], constants_2[35], constants_3[35])
+    lift_term_const_4 = _lanes(constants_0[36], constants_1[36], constants_2[36], constants_3[36])
+    lift_term_const_5 = _lanes(constants_0[37], constants_1[37], constants_2[37], constants_3[37])
+    lift_term_const_6 = _lanes(constants_0[38], constants_1[38], constants_2[38], constants_3[38])
+    lift_term_const_7 = _lanes(constants_0[39], constants_1[39], constants_2[39], constants_3[39])
+    lift_term_const_8 = _lanes(constants_0[40], constants_1[40], constants_2[40], constants_3[40])
+    lift_term_const_9 = _lanes(constants_0[41], constants_1[41], constants_2[41], constants_3[41])
+    out_term_const_0 = _lanes(constants_0[42], constants_1[42], constants_2[42], constants_3[42])
+    out_term_const_1 = _lanes(constants_0[43], constants_1[43], constants_2[43], constants_3[43])
+    out_term_const_2 = _lanes(constants_0[44], constants_1[44], constants_2[44], constants_3[44])
+    out_term_const_3 = _lanes(constants_0[45], constants_1[45], constants_2[45], constants_3[45])
+    out_term_const_4 = _lanes(constants_0[46], constants_1[46], constants_2[46], constants_3[46])
+    out_term_const_5 = _lanes(constants_0[47], constants_1[47], constants_2[47], constants_3[47])
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -2049,20 +2027,14 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         dr_2 = road_slope_start_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
         _store2(accelerations, s, CASES * 0, vehicle_acceleration_0)
         _store2(accelerations, s, CASES * 1, vehicle_acceleration_1)
         _store2(accelerations, s, CASES * 2, vehicle_acceleration_2)
@@ -2141,20 +2113,14 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         dr_2 = road_slope_mid_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -2211,20 +2177,14 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         dr_2 = road_slope_mid_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -2281,20 +2241,14 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         dr_2 = road_slope_end_2
         term_0 = c1*(b1*theta_dot + y_a_dot - y_t1_dot) + k1*(b1*theta + y_a - y_t1)
         term_1 = c2*(term_const_1*theta_dot + y_a_dot - y_t2_dot) + k2*(term_const_1*theta + y_a - y_t2)
-        term_2 = Lambda_1*c_t1
-        term_3 = Lambda_1*k_t1
-        term_4 = dr_1*u_dot
-        term_5 = Lambda_2*c_t2
-        term_6 = Lambda_2*k_t2
-        term_7 = dr_2*u_dot
-        term_8 = Lambda_1**2
-        term_9 = Lambda_2**2
+        term_2 = Lambda_1*c_t1*velocity_1 + Lambda_1*deflection_1*k_t1 + c_t1*dr_1*u_dot + k_t1*r_1 + term_const_5*y_t1 + term_const_6*y_t1_dot + term_const_7
+        term_3 = Lambda_2*c_t2*velocity_2 + Lambda_2*deflection_2*k_t2 + c_t2*dr_2*u_dot + k_t2*r_2 + term_const_10*y_t2 + term_const_11*y_t2_dot + term_const_12
         vehicle_acceleration_0 = term_0*term_const_0 + term_1*term_const_0
         vehicle_acceleration_1 = term_0*term_const_3 + term_1*term_const_2
-        vehicle_acceleration_2 = term_0*term_const_4 + term_const_4*(c_t1*term_4 + deflection_1*term_3 + k_t1*r_1 + term_2*velocity_1 + term_const_5*y_t1 + term_const_6*y_t1_dot)
-        vehicle_acceleration_3 = term_1*term_const_7 + term_const_7*(c_t2*term_7 + deflection_2*term_6 + k_t2*r_2 + term_5*velocity_2 + term_const_8*y_t2 + term_const_9*y_t2_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_5 + Lambda_1*term_4*term_const_6 + Lambda_1*term_const_10 + deflection_1*term_8*term_const_5 + term_2*y_t1_dot + term_3*y_t1 + term_8*term_const_6*velocity_1
-        contact_load_2 = Lambda_2*r_2*term_const_8 + Lambda_2*term_7*term_const_9 + Lambda_2*term_const_11 + deflection_2*term_9*term_const_8 + term_5*y_t2_dot + term_6*y_t2 + term_9*term_const_9*velocity_2
+        vehicle_acceleration_2 = term_0*term_const_4 + term_2*term_const_4 + term_const_8
+        vehicle_acceleration_3 = term_1*term_const_9 + term_3*term_const_9 + term_const_13
+        contact_load_1 = -Lambda_1*term_2
+        contact_load_2 = -Lambda_2*term_3
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=95001283d1217c930f71012df11186c1a1d2892f080ed74246269175c827e03c
+# vbi-generated: sha256=e72b034ef463a68a82a57a57f508d47e9fcb140aca15f637c4001b9b8242a969
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "95001283d1217c930f71012df11186c1a1d2892f080ed74246269175c827e03c"
+INPUT_HASH = "e72b034ef463a68a82a57a57f508d47e9fcb140aca15f637c4001b9b8242a969"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

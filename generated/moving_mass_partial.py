@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5708325f9493e29b67c53e7159add2abf77da84fbb299811e2a101d6cda94f86
+# vbi-generated: sha256=66240a409ef4c9c1eae9210020959f2cfa78fa9d40a076303e36f350e5f30b17
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "5708325f9493e29b67c53e7159add2abf77da84fbb299811e2a101d6cda94f86"
+INPUT_HASH = "66240a409ef4c9c1eae9210020959f2cfa78fa9d40a076303e36f350e5f30b17"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

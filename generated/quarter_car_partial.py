@@ -1,4 +1,4 @@
-# vbi-generated: sha256=6fc8ac9b2f2d137fda84f8847e1d49c7135b66eb97a3ff57256abfba069dd990
+# vbi-generated: sha256=5a3d9f8bf741c61456be1a93c25425b770b7424054fab9d5ce7cfecefecbbf7c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "6fc8ac9b2f2d137fda84f8847e1d49c7135b66eb97a3ff57256abfba069dd990"
+INPUT_HASH = "5a3d9f8bf741c61456be1a93c25425b770b7424054fab9d5ce7cfecefecbbf7c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1
@@ -254,11 +254,14 @@ def _constants(params):
     c_t = params[8]
     g = params[9]
 
+    term_shared_0 = 1.0/(m_t)
+    term_shared_1 = g*(m_a + m_t)
     term_const_0 = -1/m_a
-    term_const_1 = 1.0/(m_t)
+    term_const_1 = term_shared_0
     term_const_2 = -k_t
     term_const_3 = -c_t
-    term_const_4 = -g*(m_a + m_t)
+    term_const_4 = term_shared_1
+    term_const_5 = -term_shared_0*term_shared_1
     lift_term_shared_0 = g*(m_a + m_t)
     lift_term_const_0 = -k_t
     lift_term_const_1 = -c_t
@@ -268,7 +271,7 @@ def _constants(params):
     out_term_const_0 = -k_t
     out_term_const_1 = -c_t
     out_term_const_2 = g*(m_a + m_t)
-    return (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
+    return (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -523,7 +526,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
+    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -547,15 +550,12 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (41 operations)
+    # vehicle accelerations and mode-independent terms (27 operations)
     term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-    term_1 = Lambda_1*c_t
-    term_2 = Lambda_1*k_t
-    term_3 = dr_1*u_dot
-    term_4 = Lambda_1**2
+    term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
     dxdt[nq + 0] = term_0*term_const_0
-    dxdt[nq + 1] = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-    contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+    dxdt[nq + 1] = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+    contact_load_1 = -Lambda_1*term_1
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
@@ -1188,7 +1188,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
+    (u0, v, a, m_a, m_t, k_s, c_s, k_t, c_t, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, term_const_5, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1306,13 +1306,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         r_1 = road_start_1
         dr_1 = road_slope_start_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
         accelerations[s, 0] = vehicle_acceleration_0
         accelerations[s, 1] = vehicle_acceleration_1
         # outputs at time[s]
@@ -1366,13 +1363,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1409,13 +1403,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1452,13 +1443,10 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         r_1 = road_end_1
         dr_1 = road_slope_end_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
@@ -1564,14 +1552,15 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     term_const_2 = _lanes(constants_0[12], constants_1[12], constants_2[12], constants_3[12])
     term_const_3 = _lanes(constants_0[13], constants_1[13], constants_2[13], constants_3[13])
     term_const_4 = _lanes(constants_0[14], constants_1[14], constants_2[14], constants_3[14])
-    lift_term_const_0 = _lanes(constants_0[15], constants_1[15], constants_2[15], constants_3[15])
-    lift_term_const_1 = _lanes(constants_0[16], constants_1[16], constants_2[16], constants_3[16])
-    lift_term_const_2 = _lanes(constants_0[17], constants_1[17], constants_2[17], constants_3[17])
-    lift_term_const_3 = _lanes(constants_0[18], constants_1[18], constants_2[18], constants_3[18])
-    lift_term_const_4 = _lanes(constants_0[19], constants_1[19], constants_2[19], constants_3[19])
-    out_term_const_0 = _lanes(constants_0[20], constants_1[20], constants_2[20], constants_3[20])
-    out_term_const_1 = _lanes(constants_0[21], constants_1[21], constants_2[21], constants_3[21])
-    out_term_const_2 = _lanes(constants_0[22], constants_1[22], constants_2[22], constants_3[22])
+    term_const_5 = _lanes(constants_0[15], constants_1[15], constants_2[15], constants_3[15])
+    lift_term_const_0 = _lanes(constants_0[16], constants_1[16], constants_2[16], constants_3[16])
+    lift_term_const_1 = _lanes(constants_0[17], constants_1[17], constants_2[17], constants_3[17])
+    lift_term_const_2 = _lanes(constants_0[18], constants_1[18], constants_2[18], constants_3[18])
+    lift_term_const_3 = _lanes(constants_0[19], constants_1[19], constants_2[19], constants_3[19])
+    lift_term_const_4 = _lanes(constants_0[20], constants_1[20], constants_2[20], constants_3[20])
+    out_term_const_0 = _lanes(constants_0[21], constants_1[21], constants_2[21], constants_3[21])
+    out_term_const_1 = _lanes(constants_0[22], constants_1[22], constants_2[22], constants_3[22])
+    out_term_const_2 = _lanes(constants_0[23], constants_1[23], constants_2[23], constants_3[23])
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1682,13 +1671,10 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         r_1 = road_start_1
         dr_1 = road_slope_start_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
         _store2(accelerations, s, CASES * 0, vehicle_acceleration_0)
         _store2(accelerations, s, CASES * 1, vehicle_acceleration_1)
         # outputs at time[s]
@@ -1743,13 +1729,10 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1787,13 +1770,10 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
 
         increment_0 += 2.0 * y_a_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1831,13 +1811,10 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         r_1 = road_end_1
         dr_1 = road_slope_end_1
         term_0 = c_s*(y_a_dot - y_t_dot) + k_s*(y_a - y_t)
-        term_1 = Lambda_1*c_t
-        term_2 = Lambda_1*k_t
-        term_3 = dr_1*u_dot
-        term_4 = Lambda_1**2
+        term_1 = Lambda_1*c_t*velocity_1 + Lambda_1*deflection_1*k_t + c_t*dr_1*u_dot + k_t*r_1 + term_const_2*y_t + term_const_3*y_t_dot + term_const_4
         vehicle_acceleration_0 = term_0*term_const_0
-        vehicle_acceleration_1 = term_0*term_const_1 + term_const_1*(c_t*term_3 + deflection_1*term_2 + k_t*r_1 + term_1*velocity_1 + term_const_2*y_t + term_const_3*y_t_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_2 + Lambda_1*term_3*term_const_3 + Lambda_1*term_const_4 + deflection_1*term_4*term_const_2 + term_1*y_t_dot + term_2*y_t + term_4*term_const_3*velocity_1
+        vehicle_acceleration_1 = term_0*term_const_1 + term_1*term_const_1 + term_const_5
+        contact_load_1 = -Lambda_1*term_1
 
         start_0 = start_0 + sixth * (increment_0 + y_a_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=a9e5114f7c8c135b667991c248517ac2a4f39e61148f63b8fef5cd2b30c3eede
+# vbi-generated: sha256=c09cf163419fd4830cc3897f8706b700e67d72f33992dafe68db1b05fe0b52e3
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "a9e5114f7c8c135b667991c248517ac2a4f39e61148f63b8fef5cd2b30c3eede"
+INPUT_HASH = "c09cf163419fd4830cc3897f8706b700e67d72f33992dafe68db1b05fe0b52e3"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1
@@ -233,8 +233,9 @@ def _constants(params):
 
     term_const_0 = -k_v
     term_const_1 = -c_v
-    term_const_2 = 1.0/(m_v)
-    term_const_3 = -g*m_v
+    term_const_2 = g*m_v
+    term_const_3 = 1.0/(m_v)
+    term_const_4 = -g
     lift_term_shared_0 = g*m_v
     lift_term_const_0 = -k_v
     lift_term_const_1 = -c_v
@@ -244,7 +245,7 @@ def _constants(params):
     out_term_const_0 = -k_v
     out_term_const_1 = -c_v
     out_term_const_2 = g*m_v
-    return (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
+    return (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, )
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath=FASTMATH)
@@ -496,7 +497,7 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
     True if any does; then the flying tyres' forces are taken away)."""
     n_modes = phi.shape[1]
     n_all = int(bridge[1])
-    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
+    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = const
     # motion and contacts
     u_dot = v + a * t
     u_ddot = a
@@ -518,13 +519,10 @@ def _evaluate(t, x, params, const, bridge, road, flags, contact, airborne, dxdt,
 
     for j in range(nq):
         dxdt[j] = x[nq + j]
-    # vehicle accelerations and mode-independent terms (33 operations)
-    term_0 = Lambda_1*c_v
-    term_1 = Lambda_1*k_v
-    term_2 = dr_1*u_dot
-    term_3 = Lambda_1**2
-    dxdt[nq + 0] = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-    contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+    # vehicle accelerations and mode-independent terms (19 operations)
+    term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+    dxdt[nq + 0] = term_0*term_const_3 + term_const_4
+    contact_load_1 = -Lambda_1*term_0
     if airborne:
         # tyres off the road (run.contact = "unilateral"): take their forces away
         airborne_1 = 1.0 - gamma_1
@@ -1157,7 +1155,7 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
     n = state0.shape[0]
     nq = n // 2
     n_modes = nq - N_VEHICLE
-    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
+    (u0, v, a, m_v, k_v, c_v, g, term_const_0, term_const_1, term_const_2, term_const_3, term_const_4, lift_term_const_0, lift_term_const_1, lift_term_const_2, lift_term_const_3, lift_term_const_4, out_term_const_0, out_term_const_1, out_term_const_2, ) = _constants(params)
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1268,12 +1266,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
         accelerations[s, 0] = vehicle_acceleration_0
         # outputs at time[s]
         outputs[s, 0] = gamma_1 * (Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + out_term_const_0*y_v + out_term_const_1*y_v_dot + out_term_const_2)
@@ -1321,12 +1316,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
 
         increment_0 += 2.0 * y_v_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1358,12 +1350,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
 
         increment_0 += 2.0 * y_v_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1395,12 +1384,9 @@ def rk4_bonded(time, state0, params, bridge, road, limits, states, accelerations
         u_dot = u_dot_end
         r_1 = road_end_1
         dr_1 = road_slope_end_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
 
         start_0 = start_0 + sixth * (increment_0 + y_v_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
@@ -1496,14 +1482,15 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
     term_const_1 = _lanes(constants_0[8], constants_1[8], constants_2[8], constants_3[8])
     term_const_2 = _lanes(constants_0[9], constants_1[9], constants_2[9], constants_3[9])
     term_const_3 = _lanes(constants_0[10], constants_1[10], constants_2[10], constants_3[10])
-    lift_term_const_0 = _lanes(constants_0[11], constants_1[11], constants_2[11], constants_3[11])
-    lift_term_const_1 = _lanes(constants_0[12], constants_1[12], constants_2[12], constants_3[12])
-    lift_term_const_2 = _lanes(constants_0[13], constants_1[13], constants_2[13], constants_3[13])
-    lift_term_const_3 = _lanes(constants_0[14], constants_1[14], constants_2[14], constants_3[14])
-    lift_term_const_4 = _lanes(constants_0[15], constants_1[15], constants_2[15], constants_3[15])
-    out_term_const_0 = _lanes(constants_0[16], constants_1[16], constants_2[16], constants_3[16])
-    out_term_const_1 = _lanes(constants_0[17], constants_1[17], constants_2[17], constants_3[17])
-    out_term_const_2 = _lanes(constants_0[18], constants_1[18], constants_2[18], constants_3[18])
+    term_const_4 = _lanes(constants_0[11], constants_1[11], constants_2[11], constants_3[11])
+    lift_term_const_0 = _lanes(constants_0[12], constants_1[12], constants_2[12], constants_3[12])
+    lift_term_const_1 = _lanes(constants_0[13], constants_1[13], constants_2[13], constants_3[13])
+    lift_term_const_2 = _lanes(constants_0[14], constants_1[14], constants_2[14], constants_3[14])
+    lift_term_const_3 = _lanes(constants_0[15], constants_1[15], constants_2[15], constants_3[15])
+    lift_term_const_4 = _lanes(constants_0[16], constants_1[16], constants_2[16], constants_3[16])
+    out_term_const_0 = _lanes(constants_0[17], constants_1[17], constants_2[17], constants_3[17])
+    out_term_const_1 = _lanes(constants_0[18], constants_1[18], constants_2[18], constants_3[18])
+    out_term_const_2 = _lanes(constants_0[19], constants_1[19], constants_2[19], constants_3[19])
     L = bridge[0]
     n_all = int(bridge[1])
     sine = bridge[2] == 0.0
@@ -1607,12 +1594,9 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         u_dot = u_dot_start
         r_1 = road_start_1
         dr_1 = road_slope_start_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
         _store2(accelerations, s, CASES * 0, vehicle_acceleration_0)
         # outputs at time[s]
         _store2(outputs, s, CASES * 0, gamma_1 * _splat(1.0) * (Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + out_term_const_0*y_v + out_term_const_1*y_v_dot + out_term_const_2))
@@ -1661,12 +1645,9 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
 
         increment_0 += 2.0 * y_v_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1699,12 +1680,9 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         u_dot = u_dot_mid
         r_1 = road_mid_1
         dr_1 = road_slope_mid_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
 
         increment_0 += 2.0 * y_v_dot
         increment_rate_0 += 2.0 * vehicle_acceleration_0
@@ -1737,12 +1715,9 @@ def rk4_bonded_cases(time, state0, params, bridges, road, limits, states, accele
         u_dot = u_dot_end
         r_1 = road_end_1
         dr_1 = road_slope_end_1
-        term_0 = Lambda_1*c_v
-        term_1 = Lambda_1*k_v
-        term_2 = dr_1*u_dot
-        term_3 = Lambda_1**2
-        vehicle_acceleration_0 = term_const_2*(c_v*term_2 + deflection_1*term_1 + k_v*r_1 + term_0*velocity_1 + term_const_0*y_v + term_const_1*y_v_dot)
-        contact_load_1 = Lambda_1*r_1*term_const_0 + Lambda_1*term_2*term_const_1 + Lambda_1*term_const_3 + deflection_1*term_3*term_const_0 + term_0*y_v_dot + term_1*y_v + term_3*term_const_1*velocity_1
+        term_0 = Lambda_1*c_v*velocity_1 + Lambda_1*deflection_1*k_v + c_v*dr_1*u_dot + k_v*r_1 + term_const_0*y_v + term_const_1*y_v_dot + term_const_2
+        vehicle_acceleration_0 = term_0*term_const_3 + term_const_4
+        contact_load_1 = -Lambda_1*term_0
 
         start_0 = start_0 + sixth * (increment_0 + y_v_dot)
         start_rate_0 = start_rate_0 + sixth * (increment_rate_0 + vehicle_acceleration_0)
