@@ -41,10 +41,12 @@ static void solve_linear(int n, double *a, double *b, int columns)
 /* Static contact loads of nb rigid-body coordinates p on K axles: axle k has mass
  * axle_mass[k] between its suspension (stiffness suspension[k], from the body point
  * z_k = sum_i D[k][i] p_i) and its tyre (r->tyre_k[k]); the bodies' weights give the
- * generalized force `weight` (N, or N m per rad); g in m/s^2. Springs in series: the suspension's
- * compression force P_k = e_k (-z_k - m_k g / k_tk), e_k = k_k k_tk / (k_k + k_tk); the
- * bodies balance when D^T P = weight, a linear solve for p (statically indeterminate on
- * three or more supports: the loads follow from the stiffnesses); S_k = P_k + m_k g. */
+ * generalized force `weight` (N, or N m per rad); g in m/s^2. Springs in series: the
+ * suspension's compression force P_k = e_k (-z_k - m_k g / k_tk), e_k = k_k k_tk /
+ * (k_k + k_tk); the bodies balance when D^T P = weight, a linear solve for p (statically
+ * indeterminate on three or more supports: the loads follow from the stiffnesses);
+ * S_k = P_k + m_k g. The work arrays hold nb <= K (bodies on at least as many axles as
+ * they have coordinates: every library vehicle). */
 static void axle_statics(run_t *r, double g, int nb, const double *D, const double *weight,
                          const double *suspension, const double *axle_mass)
 {
