@@ -241,13 +241,13 @@ def every_model_against_c():
     two's agreement on class C at n = 4."""
     from vbi.kernels import available_models
 
+    if not LIBS:  # no C compiler: row 0 says so
+        return
     others = [m for m in available_models() if m != "half_car"]
     for model in others:
         if model not in LIBS:
             row("1", f"{model}: no hand-written C ({c_reference.WITHOUT_C.get(model, '-')})",
                 "-")
-    if not LIBS:
-        return
     models = [m for m in others if m in LIBS]
     crossings, calls = {}, {}
     for model in models:

@@ -25,7 +25,6 @@ from pathlib import Path
 import numpy as np
 
 FOLDER = Path(__file__).resolve().parent / "c"
-CORE = FOLDER / "rk4_core.h"
 #: the library models with a hand-written C reference (a file c/<model>_rk4.c each)
 MODELS = tuple(sorted(p.name.removesuffix("_rk4.c") for p in FOLDER.glob("*_rk4.c")))
 #: library models without one, and why

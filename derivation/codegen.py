@@ -386,9 +386,10 @@ def _vehicle_form(acceleration, mass, row, variables, inverse):
 
 
 def _tyre_forces(derived, variables) -> list:
-    """[(F_k, its contact's inputs)] for each tyre contact k: the tyre force (the output
-    tyre_force_k, grouped) and the symbols only it brings into the equations (the road's
-    height and slope and the beam's sums under contact k)."""
+    """[(F_k, r_k, its contact's inputs)] for each tyre contact k: the tyre force (the
+    output tyre_force_k, grouped), the road's height under it and the symbols only it
+    brings into the equations (the road's height and slopes and the beam's sums under
+    contact k)."""
     sums = derived.beam.sums
     tyres = []
     for k, contact in enumerate(derived.model.contacts):
@@ -396,7 +397,8 @@ def _tyre_forces(derived, variables) -> list:
             continue
         r, dr, ddr = road_symbols(k + 1)
         inputs = {r, dr, ddr} | {sums[name][k] for name in sums}
-        tyres.append((group_terms(derived.outputs[f"tyre_force_{k + 1}"], variables), inputs))
+        tyres.append((group_terms(derived.outputs[f"tyre_force_{k + 1}"], variables), r,
+                      inputs))
     return tyres
 
 
@@ -406,10 +408,9 @@ def _tyre_form(expr, tyres, variables):
     inputs): the joint CSE evaluates each tyre force once for the axle's row and the
     contact's load, as a hand-written code does. Else expr as it is."""
     factored, rest = [], expr
-    for force, inputs in tyres:
+    for force, road, inputs in tyres:
         if not expr.free_symbols & inputs:
             continue
-        road = next(s for s in inputs if s.name.startswith("r_"))
         alpha = simplify_coefficient(sp.diff(rest, road) / sp.diff(force, road))
         remainder = group_terms(sp.expand(rest - alpha * force), variables)
         if alpha == 0 or remainder.free_symbols & inputs:
@@ -442,9 +443,10 @@ def _linked_rows(derived, accelerations, variables, inverse, tyres):
 
     solved = derived.solved_accelerations(loads(forces) + [sp.S.Zero] * (n_rows - nv),
                                           inverse)
+    link_loads = loads([f for f, _ in links])
     rests = derived.solved_accelerations(
-        [sp.expand(e - load) for e, load in zip(derived.residuals, loads(
-            [f for f, _ in links]), strict=False)] + derived.residuals[nv:], inverse)
+        [sp.expand(e - load) for e, load in zip(derived.residuals[:nv], link_loads, strict=True)]
+        + derived.residuals[nv:], inverse)
     rows = []
     for r in range(nv):
         gains = [simplify_coefficient(sp.diff(solved[r], f).xreplace(inverse))

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=233d09c1df921de5a1fccc4efe512fe50fe7ef8f99a753e0a9affa8bb92a0a20
+# vbi-generated: sha256=ceb1b4611cf6d440e6160b95b1a92b8783870443c96f98afe3c8a70295d709be
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "233d09c1df921de5a1fccc4efe512fe50fe7ef8f99a753e0a9affa8bb92a0a20"
+INPUT_HASH = "ceb1b4611cf6d440e6160b95b1a92b8783870443c96f98afe3c8a70295d709be"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=ee783025cffad04d67907b3b7729511127010813c3e872557818fb8a2bfbdcfd
+# vbi-generated: sha256=58e750c468f24d68778d09f7517630a6f5b78d7d4d390cf735988bfee27a47b4
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "ee783025cffad04d67907b3b7729511127010813c3e872557818fb8a2bfbdcfd"
+INPUT_HASH = "58e750c468f24d68778d09f7517630a6f5b78d7d4d390cf735988bfee27a47b4"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

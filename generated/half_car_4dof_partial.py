@@ -1,4 +1,4 @@
-# vbi-generated: sha256=f00fce9667eebeb309ba16825b0d523e563ae858562ec4d812124cd7855b132b
+# vbi-generated: sha256=f444a2212b5472242f2236546621b26a71b497e92a0d1757c04841b2b8a6ea59
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car_4dof.py (4-DOF half car (body bounce and pitch, two axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -132,7 +132,7 @@ def _sincos(x):
 MODEL = "half_car_4dof"
 TITLE = '4-DOF half car (body bounce and pitch, two axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "f00fce9667eebeb309ba16825b0d523e563ae858562ec4d812124cd7855b132b"
+INPUT_HASH = "f444a2212b5472242f2236546621b26a71b497e92a0d1757c04841b2b8a6ea59"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 4
 N_CONTACTS = 2

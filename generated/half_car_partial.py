@@ -1,4 +1,4 @@
-# vbi-generated: sha256=3b62421dfe5d957a0b1fc705aef90307b938fec141e12038ef2a37870cd5cc00
+# vbi-generated: sha256=2ce006eba567fa139562c825a6932ed44358800466c48570239709f969419d1c
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/half_car.py (6-DOF half car (body bounce and pitch, two seats, two unsprung masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -140,7 +140,7 @@ def _sincos(x):
 MODEL = "half_car"
 TITLE = '6-DOF half car (body bounce and pitch, two seats, two unsprung masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "3b62421dfe5d957a0b1fc705aef90307b938fec141e12038ef2a37870cd5cc00"
+INPUT_HASH = "2ce006eba567fa139562c825a6932ed44358800466c48570239709f969419d1c"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 6
 N_CONTACTS = 2

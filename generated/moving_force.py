@@ -1,4 +1,4 @@
-# vbi-generated: sha256=e72b034ef463a68a82a57a57f508d47e9fcb140aca15f637c4001b9b8242a969
+# vbi-generated: sha256=70e293c15a9b54243379e8e142e131ef4d18a0bd9a36980e59d80aa4d90fe3be
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_force.py (constant moving force)
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -118,7 +118,7 @@ def _sincos(x):
 MODEL = "moving_force"
 TITLE = 'constant moving force'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "e72b034ef463a68a82a57a57f508d47e9fcb140aca15f637c4001b9b8242a969"
+INPUT_HASH = "70e293c15a9b54243379e8e142e131ef4d18a0bd9a36980e59d80aa4d90fe3be"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d8f16f3d3b67501b1bf38ba998df4fa44eb6a44aa15270501de21b31c79bcaa4
+# vbi-generated: sha256=122cd9250c6c2271303ec5fa66c3fa39d39b385c02d43658b328d1fd1f9ae5b3
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "d8f16f3d3b67501b1bf38ba998df4fa44eb6a44aa15270501de21b31c79bcaa4"
+INPUT_HASH = "122cd9250c6c2271303ec5fa66c3fa39d39b385c02d43658b328d1fd1f9ae5b3"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

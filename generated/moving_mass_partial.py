@@ -1,4 +1,4 @@
-# vbi-generated: sha256=66240a409ef4c9c1eae9210020959f2cfa78fa9d40a076303e36f350e5f30b17
+# vbi-generated: sha256=9417e1441bdb08608a1264531cb4dd925e22e54ae2204a530b2401737ad85faf
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/moving_mass.py (constant moving mass (inertia coupled to the beam))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -111,7 +111,7 @@ def _sincos(x):
 MODEL = "moving_mass"
 TITLE = 'constant moving mass (inertia coupled to the beam)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "66240a409ef4c9c1eae9210020959f2cfa78fa9d40a076303e36f350e5f30b17"
+INPUT_HASH = "9417e1441bdb08608a1264531cb4dd925e22e54ae2204a530b2401737ad85faf"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 0
 N_CONTACTS = 1

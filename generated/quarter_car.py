@@ -1,4 +1,4 @@
-# vbi-generated: sha256=7595ea3490218a4d8a2898ce17b97d5a3a1e587ba632694abdb2b0b281a132f7
+# vbi-generated: sha256=d1da8543ab550c939ab244a66f06b35759a3536bc8dbbc0ee7888ebb6cdc0126
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "7595ea3490218a4d8a2898ce17b97d5a3a1e587ba632694abdb2b0b281a132f7"
+INPUT_HASH = "d1da8543ab550c939ab244a66f06b35759a3536bc8dbbc0ee7888ebb6cdc0126"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=5a3d9f8bf741c61456be1a93c25425b770b7424054fab9d5ce7cfecefecbbf7c
+# vbi-generated: sha256=a86f431aac8afdaba58637de1cae44aa29a460a98220543a87436c24d58776ee
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/quarter_car.py (quarter car (2 DOF: body and axle))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -124,7 +124,7 @@ def _sincos(x):
 MODEL = "quarter_car"
 TITLE = 'quarter car (2 DOF: body and axle)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "5a3d9f8bf741c61456be1a93c25425b770b7424054fab9d5ce7cfecefecbbf7c"
+INPUT_HASH = "a86f431aac8afdaba58637de1cae44aa29a460a98220543a87436c24d58776ee"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 2
 N_CONTACTS = 1

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=d05bc9c98fb8c1ae507d7b5885aa4756b758bc946330d1b120b034501d752234
+# vbi-generated: sha256=24f97c3f6664188f7297a53c201eb8c6f94c4b4aaa9baab050fb3d4b48908291
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "d05bc9c98fb8c1ae507d7b5885aa4756b758bc946330d1b120b034501d752234"
+INPUT_HASH = "24f97c3f6664188f7297a53c201eb8c6f94c4b4aaa9baab050fb3d4b48908291"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

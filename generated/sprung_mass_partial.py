@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c09cf163419fd4830cc3897f8706b700e67d72f33992dafe68db1b05fe0b52e3
+# vbi-generated: sha256=b8445c5094875c36a766840a66b2416623956aa1199d3d8f54f51e1c92ab36ae
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/sprung_mass.py (sprung mass (1 DOF: mass on a spring and dashpot))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -121,7 +121,7 @@ def _sincos(x):
 MODEL = "sprung_mass"
 TITLE = 'sprung mass (1 DOF: mass on a spring and dashpot)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "c09cf163419fd4830cc3897f8706b700e67d72f33992dafe68db1b05fe0b52e3"
+INPUT_HASH = "b8445c5094875c36a766840a66b2416623956aa1199d3d8f54f51e1c92ab36ae"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 1
 N_CONTACTS = 1

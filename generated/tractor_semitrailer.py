@@ -1,4 +1,4 @@
-# vbi-generated: sha256=887b1e462ed7b24bfa39c767401c3049eb8949d0cbd8fb1fef82f7fc006bb315
+# vbi-generated: sha256=bcede848db0dd9b70fd743af19c770dffaec19003809803a35fc12ca3656188f
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "887b1e462ed7b24bfa39c767401c3049eb8949d0cbd8fb1fef82f7fc006bb315"
+INPUT_HASH = "bcede848db0dd9b70fd743af19c770dffaec19003809803a35fc12ca3656188f"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

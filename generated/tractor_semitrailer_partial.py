@@ -1,4 +1,4 @@
-# vbi-generated: sha256=6b370e716dd0164832096471ddfc626c2b3f1db410a2670fb4c165deaf13afd5
+# vbi-generated: sha256=594a97e2b95cc8570833fb8a5b6a60fbf676af25c2638f710f731f348ef88182
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/tractor_semitrailer.py (5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -143,7 +143,7 @@ def _sincos(x):
 MODEL = "tractor_semitrailer"
 TITLE = '5-axle tractor with semi-trailer (articulated at the fifth wheel, 8 DOF)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "6b370e716dd0164832096471ddfc626c2b3f1db410a2670fb4c165deaf13afd5"
+INPUT_HASH = "594a97e2b95cc8570833fb8a5b6a60fbf676af25c2638f710f731f348ef88182"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 8
 N_CONTACTS = 5

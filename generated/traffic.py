@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c2cef8bdf66b7a1b8cbf5b7a1f6c2d0dd07612d79586b1fa790ab7a69df15eed
+# vbi-generated: sha256=b1c889faa9fc84c107a5d029744a4c155391e49f92a65dddd56f1b74fb66196a
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   models:   half_car, half_car_partial, half_car_4dof, half_car_4dof_partial, moving_force, moving_mass, moving_mass_partial, quarter_car, quarter_car_partial, sprung_mass, sprung_mass_partial, tractor_semitrailer, tractor_semitrailer_partial, truck_3axle, truck_3axle_partial (derivation/models/)
 #   template: derivation/templates/traffic.py.j2 (with fastmath.py.j2, trig.py.j2, bridge_road.py.j2)
@@ -92,7 +92,7 @@ def _sincos(x):
         return -sine, -cosine
     return -cosine, sine
 
-INPUT_HASH = "c2cef8bdf66b7a1b8cbf5b7a1f6c2d0dd07612d79586b1fa790ab7a69df15eed"
+INPUT_HASH = "b1c889faa9fc84c107a5d029744a4c155391e49f92a65dddd56f1b74fb66196a"
 SYMPY_VERSION = "1.14.0"
 #: the generated modules (models and their `_partial` twins) this kernel runs, by id
 MODULES = ("half_car", "half_car_partial", "half_car_4dof", "half_car_4dof_partial", "moving_force", "moving_mass", "moving_mass_partial", "quarter_car", "quarter_car_partial", "sprung_mass", "sprung_mass_partial", "tractor_semitrailer", "tractor_semitrailer_partial", "truck_3axle", "truck_3axle_partial", )

@@ -1,4 +1,4 @@
-# vbi-generated: sha256=b5129f04008a3c2d9b277bc87c9dc3414492b7bbfc2d88188868f0cd2c322b90
+# vbi-generated: sha256=06aab216e484074c74977c55c858a05dbd251fd9c206a051de8d7aa7f64d9e22
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "total"
-INPUT_HASH = "b5129f04008a3c2d9b277bc87c9dc3414492b7bbfc2d88188868f0cd2c322b90"
+INPUT_HASH = "06aab216e484074c74977c55c858a05dbd251fd9c206a051de8d7aa7f64d9e22"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3

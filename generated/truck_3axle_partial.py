@@ -1,4 +1,4 @@
-# vbi-generated: sha256=c6411405ab47a14bcec500c90c55c47320492ba1e105412816b7c3638ef6a9ce
+# vbi-generated: sha256=07cbe4cbc8f483072aa6a29c840476acd5550bbd1cf3b0b776bd8b204007b27d
 # GENERATED FILE: DO NOT EDIT. Rewritten by `make generate` from
 #   model:    derivation/models/truck_3axle.py (rigid 3-axle truck (body bounce and pitch, three axle masses))
 #   template: derivation/templates/kernel.py.j2 (with fastmath.py.j2, trig.py.j2)
@@ -133,7 +133,7 @@ def _sincos(x):
 MODEL = "truck_3axle"
 TITLE = 'rigid 3-axle truck (body bounce and pitch, three axle masses)'
 SURFACE_VELOCITY = "partial"
-INPUT_HASH = "c6411405ab47a14bcec500c90c55c47320492ba1e105412816b7c3638ef6a9ce"
+INPUT_HASH = "07cbe4cbc8f483072aa6a29c840476acd5550bbd1cf3b0b776bd8b204007b27d"
 SYMPY_VERSION = "1.14.0"
 N_VEHICLE = 5
 N_CONTACTS = 3
