@@ -140,26 +140,70 @@ def test_the_sparse_eigensolve_has_the_dense_modes_at_1280_dofs():
                                rtol=1e-12)
 
 
-def test_banded_inverse_solves_with_k_and_refuses_an_indefinite_matrix():
-    """fe._banded_inverse: K^-1 b by banded Cholesky equals a sparse LU solve (two spans, a
-    spring, a fixed end: 3 bands above the diagonal); a matrix that is not positive
-    definite gives None (eigsh then factors it itself)."""
-    import scipy.sparse
-    import scipy.sparse.linalg
+def _mass_normalised(vectors, K, M, like=None):
+    """(phi^T K phi increasing, the vectors mass-normalised in that order), each vector's
+    sign that of its projection on the same column of `like` (when given)."""
+    vectors = vectors / np.sqrt(np.einsum("ij,ij->j", vectors, M @ vectors))
+    quotient = np.einsum("ij,ij->j", vectors, K @ vectors)
+    order = np.argsort(quotient)
+    vectors = vectors[:, order]
+    if like is not None:
+        vectors = vectors * np.sign(np.einsum("ij,ij->j", vectors, like))
+    return quotient[order], vectors
+
+
+def test_lanczos_modes_are_the_dense_modes_of_clustered_spans():
+    """fe._lanczos_modes (the standard form U^-T M U^-1 y = y / omega^2, K = U^T U) on six
+    equal continuous spans with a fixed end, a spring and damage (300 free DOFs): its
+    modes come in clusters of six (adjacent frequencies 6 % apart), where a Lanczos solve
+    loses a mode or mixes a cluster if anything is off. Against dense eigh of the same
+    matrices, solved as the small models are (M phi = (1 / omega^2) K phi, the largest
+    1 / omega^2: K's rounding spoils the lowest modes of eigh(K, M), 6e-10 here): the
+    mass-normalised shapes up to sign to 1e-9 of their largest value, and each shape's
+    quotient phi^T K phi to 1e-12 of the dense shape's."""
+    import scipy.linalg
 
     import vbi.bridge.fe as fe
 
-    model = bridge(spans=[40.0, 60.0], supports=["fixed", "pinned", "pinned"], method="fe",
-                   modes=6, springs=[dict(x=70.0, vertical=1e7)]).model
+    model = bridge(spans=[40.0] * 6, supports=["fixed"] + ["pinned"] * 6, method="fe",
+                   modes=12, springs=[dict(x=100.0, vertical=2e7)],
+                   damage=[dict(x=60.0, extent=4.0, severity=0.3)]).model
     free = model.free_dofs()
-    K = model.stiffness()[free][:, free]
-    b = np.random.default_rng(3).standard_normal(free.size)
-    exact = scipy.sparse.linalg.spsolve(K.tocsc(), b)
-    np.testing.assert_allclose(fe._banded_inverse(K).matvec(b), exact, rtol=1e-9,
-                               atol=1e-12 * np.abs(exact).max())
-    indefinite = scipy.sparse.csr_matrix(np.array([[1.0, 2.0, 0.0], [2.0, 1.0, 0.0],
-                                                   [0.0, 0.0, 1.0]]))
-    assert fe._banded_inverse(indefinite) is None
+    assert free.size > fe.SPARSE_DOFS
+    K, M = model.stiffness()[free][:, free], model.mass()[free][:, free]
+
+    omega2, shapes = _mass_normalised(fe._lanczos_modes(K, M, 12), K, M)
+    _, dense_vectors = scipy.linalg.eigh(M.toarray(), K.toarray(),
+                                         subset_by_index=[free.size - 12, free.size - 1])
+    dense_omega2, dense = _mass_normalised(dense_vectors, K, M, shapes)
+    assert np.sqrt(dense_omega2[1:] / dense_omega2[:-1]).min() < 1.07  # clustered
+    assert np.abs(shapes - dense).max() <= 1e-9 * np.abs(dense).max()
+    np.testing.assert_allclose(omega2, dense_omega2, rtol=1e-12)
+
+
+def test_lanczos_modes_fall_back_to_shift_invert_when_k_is_not_positive_definite(monkeypatch):
+    """When K's banded Cholesky fails, fe._lanczos_modes solves by eigsh's shift-invert
+    about 0 (its own sparse LU): the same modes, here forced on a 640-DOF mesh of 16 modes
+    by a Cholesky that refuses. To 1e-7 in omega^2 and in each mass-normalised shape up to
+    sign: the sparse LU's rounding (3.4e-9 measured in omega_1^2; 1.0e-8 in a shape at
+    1280 DOFs, test_the_sparse_eigensolve_has_the_dense_modes_at_1280_dofs)."""
+    import scipy.linalg
+
+    import vbi.bridge.fe as fe
+
+    model = bridge(method="fe", modes=16, elements=320).model
+    free = model.free_dofs()
+    K, M = model.stiffness()[free][:, free], model.mass()[free][:, free]
+
+    standard = _mass_normalised(fe._lanczos_modes(K, M, 16), K, M)
+
+    def refuse(*args, **kwargs):
+        raise np.linalg.LinAlgError("not positive definite")
+
+    monkeypatch.setattr(scipy.linalg, "cholesky_banded", refuse)
+    shifted = _mass_normalised(fe._lanczos_modes(K, M, 16), K, M, standard[1])
+    np.testing.assert_allclose(shifted[0], standard[0], rtol=1e-7)
+    assert np.abs(shifted[1] - standard[1]).max() <= 1e-7 * np.abs(standard[1]).max()
 
 
 def test_dense_assembly_has_the_sparse_entries_bit_for_bit():

@@ -11,8 +11,8 @@ theta = dw/dx):
 (Przemieniecki, Theory of Matrix Structural Analysis, 1968, sections 5.6 and 11.4.)
 Supports remove DOFs (pinned: w; fixed: w, theta; sliding: theta; free: none); springs
 add to K's diagonal. K phi = omega^2 M phi gives the n lowest modes (`scipy.linalg.eigh`
-of (M, K) for small models, `scipy.sparse.linalg.eigsh` in shift-invert about 0 above
-SPARSE_DOFS), normalised to phi^T M phi = 1 (= int mu phi^2 dx of the Hermite
+of (M, K) for small models, Lanczos on U^-T M U^-1 with K = U^T U above SPARSE_DOFS:
+`_lanczos_modes`), normalised to phi^T M phi = 1 (= int mu phi^2 dx of the Hermite
 interpolant) and signed so that each shape is positive where |phi| first reaches half
 its largest nodal value; omega^2 is then each shape's Rayleigh quotient with the strain
 energy summed element by element, free of K's rounding (`BeamModel.modes`). A mechanism
@@ -47,12 +47,12 @@ ELEMENTS_PER_SPAN = 20
 #: fewest elements per half-wavelength of the highest mode an explicit mesh may have
 #: (its frequency is then within about 1e-3 of the converged value)
 MIN_ELEMENTS_PER_HALF_WAVE = 3
-#: models with more free DOFs use sparse shift-invert (ARPACK) instead of dense eigh
-#: (subset of the n largest 1 / omega^2). Measured on this 2-core machine, min of 7, dense
-#: / sparse (shift-invert by banded Cholesky, `_banded_inverse`): 1.1 / 3.4 ms at 80 DOFs
-#: (4 modes), 1.5 / 3.1 at 120, 3.0 / 4.1 at 160, 6.1 / 4.3 at 240, 9.6 / 5.0 at 320 (16
-#: modes), 21 / 5.2 at 480 (with eigsh's own sparse LU before: 3.2 / 3.3 at 160, 253 / 47
-#: at 1280): dense up to 160
+#: models with more free DOFs use Lanczos (ARPACK) on the standard form `_lanczos_modes`
+#: instead of dense eigh (subset of the n largest 1 / omega^2). Measured on this 2-core
+#: machine, BeamModel.modes, min of 7, dense / Lanczos: 1.2 / 2.3 ms at 80 DOFs (4 modes),
+#: 1.8 / 2.2 at 120, 2.7 / 2.5 at 160 (8 modes), 5.7 / 2.9 at 240, 17 / 3.5 at 320 (16
+#: modes), 36 / 4.4 at 480; 20 ms at 1280 (64 modes; eigsh's generalised shift-invert
+#: before: 31 to 42 ms): dense up to 160
 SPARSE_DOFS = 160
 
 
@@ -124,13 +124,9 @@ class BeamModel:
         in the shape's error, does not (1e-10 there)."""
         free = self.free_dofs()
         if free.size > SPARSE_DOFS:
-            import scipy.sparse.linalg
             K = self.stiffness()[free][:, free]
             M = self.mass()[free][:, free]
-            start = np.random.default_rng(0).standard_normal(free.size)  # reproducible
-            _, vectors = scipy.sparse.linalg.eigsh(K.tocsc(), k=n, M=M.tocsc(), sigma=0.0,
-                                                   which="LM", v0=start,
-                                                   OPinv=_banded_inverse(K))
+            vectors = _lanczos_modes(K, M, n)
         else:
             import scipy.linalg
             N = free.size
@@ -217,28 +213,59 @@ class BeamModel:
         return np.pi / k / np.diff(self.nodes)
 
 
-def _banded_inverse(K):
-    """K^-1 as a LinearOperator by banded Cholesky (LAPACK pbtrf, then pbtrs per vector):
-    in the DOF order (w_i, theta_i) a beam's K has 3 bands above the diagonal, so each
-    solve is O(DOFs) (scipy's sparse LU, which eigsh uses for its shift-invert by default,
-    took about as long as the rest of the eigensolve: 0.27 ms per solve at 1280 DOFs
-    against 20 us). None (eigsh's own LU) when K is not positive definite."""
+def _lanczos_modes(K, M, n: int) -> np.ndarray:
+    """Eigenvectors (free DOFs, n) of K phi = omega^2 M phi for the n lowest omega^2, by
+    Lanczos (ARPACK) on the standard form
+
+        A y = (1 / omega^2) y,   A = U^-T M U^-1,   K = U^T U (banded Cholesky),  phi = U^-1 y,
+
+    for A's n largest eigenvalues. In the DOF order (w_i, theta_i) a beam's K and M have 3
+    bands above the diagonal, so A y is two banded triangular solves and a banded product
+    (BLAS tbsv, sbmv): one call back from ARPACK per Lanczos step, against three (B x, then
+    the shift-invert solve) in eigsh's generalised shift-invert mode. n + 20 Lanczos
+    vectors: 1/omega^2 falls as the 4th power of the mode number, so they converge in
+    about one pass (measured at 64 modes, 1280 DOFs: 14 ms against 18 with eigsh's 2n + 1,
+    and 31 ms for the generalised shift-invert). When K is not positive definite (its
+    Cholesky fails), eigsh's shift-invert about 0 with its own sparse LU."""
     import scipy.linalg
     import scipy.sparse.linalg
+    from scipy.linalg import blas, lapack
 
-    coo = K.tocoo()  # no duplicate entries: K is CSR
+    size = K.shape[0]
+    start = np.random.default_rng(0).standard_normal(size)  # reproducible
+    bands, stiffness = _upper_bands(K)
+    try:
+        factor = np.asfortranarray(scipy.linalg.cholesky_banded(stiffness, check_finite=False))
+    except np.linalg.LinAlgError:
+        _, vectors = scipy.sparse.linalg.eigsh(K.tocsc(), k=n, M=M.tocsc(), sigma=0.0,
+                                               which="LM", v0=start)
+        return vectors
+    mass = np.asfortranarray(_upper_bands(M, bands)[1])
+
+    def standard_form(y):
+        """A y = U^-T (M (U^-1 y))"""
+        z = blas.dtbsv(bands, factor, y.ravel())
+        return blas.dtbsv(bands, factor, blas.dsbmv(bands, 1.0, mass, z), trans=1)
+
+    A = scipy.sparse.linalg.LinearOperator((size, size), matvec=standard_form, dtype=float)
+    _, y = scipy.sparse.linalg.eigsh(A, k=n, which="LA", v0=start, ncv=min(size, n + 20))
+    vectors, info = lapack.dtbtrs(factor, y, uplo="U", trans="N", diag="N")
+    if info:
+        raise RuntimeError(f"LAPACK dtbtrs: info {info}")
+    return vectors
+
+
+def _upper_bands(A, bands: int | None = None) -> tuple[int, np.ndarray]:
+    """(b, LAPACK's upper band storage (b + 1, size)) of a symmetric sparse matrix with b
+    bands above the diagonal (b counted from its entries unless given)."""
+    coo = A.tocoo()  # no duplicate entries: K and M are CSR
     upper = coo.col >= coo.row
     rows, cols = coo.row[upper], coo.col[upper]
-    bands = int((cols - rows).max()) if cols.size else 0
-    banded = np.zeros((bands + 1, K.shape[0]))  # LAPACK's upper band storage
+    if bands is None:
+        bands = int((cols - rows).max()) if cols.size else 0
+    banded = np.zeros((bands + 1, A.shape[0]))
     banded[bands + rows - cols, cols] = coo.data[upper]
-    try:
-        factor = scipy.linalg.cholesky_banded(banded, check_finite=False)
-    except np.linalg.LinAlgError:
-        return None
-    return scipy.sparse.linalg.LinearOperator(
-        K.shape, dtype=float,
-        matvec=lambda b: scipy.linalg.cho_solve_banded((factor, False), b, check_finite=False))
+    return bands, banded
 
 
 def _stiffness_pattern(h):
