@@ -10,7 +10,10 @@ in crossings per second, best (and median) of interleaved repeats, all in this r
 1. batched kernel: `vbi.batch.integrate` (crossing_metrics_bonded_cases, 4 cases per
    call, on threads) on prepared, packed cases, with numba.set_num_threads(1) and (2);
    target: 2 threads / 1 thread >= 1.8; and on 1 thread one case per call
-   (crossing_metrics_bonded, `together=False`), as information.
+   (crossing_metrics_bonded, `together=False`), as information. Beside it, the machine's
+   own two-core scaling, the ceiling of every two-core figure here: the hand-written C
+   half car (bench/c, through ctypes, which releases the GIL) on its own crossings, two
+   threads at once against one thread doing the work of both, interleaved with the rest.
 2. the sweep's pipeline: `vbi.batch.prepare` (one Crossing per case: validation,
    step-size checks, road table, grid, on 2 threads) + `vbi.batch.run`.
 3. a Python loop over the single-case path, as a user writes it:
@@ -42,6 +45,7 @@ import re
 import statistics
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -57,6 +61,7 @@ from vbi.summary import summarize
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import baseline  # noqa: E402  (bench/baseline.py, next to this file)
+import c_reference  # noqa: E402
 import timing  # noqa: E402
 
 ROWS = []
@@ -220,6 +225,36 @@ def whole_command(args, kernel_rate, kernel_typical, cores):
         f"{per_case * 1e3:.2f}; {(start_up + per_case * 1e6) / 60:.1f}")
 
 
+#: runs of the C per thread and round in the machine's two-core scaling (about 0.1 s)
+C_RUNS = 200
+
+
+def c_on_threads(crossing):
+    """{"c1": one thread, 2 C_RUNS runs; "c2": two threads of C_RUNS runs each} of the
+    hand-written C half car on `crossing` (each thread its own histories), or {} without a
+    C compiler or for another model."""
+    if crossing.scenario.model not in c_reference.MODELS:
+        return {}
+    lib = c_reference.build(crossing.scenario.model)
+    if lib is None:
+        return {}
+    inputs = c_reference.c_inputs(lib, crossing)
+    runs = [c_reference.rk4_call(lib, inputs) for _ in range(2)]
+
+    def work(run, count):
+        for _ in range(count):
+            run()
+
+    def two_threads():
+        threads = [threading.Thread(target=work, args=(run, C_RUNS)) for run in runs]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+
+    return {"c1": lambda: work(runs[0], 2 * C_RUNS), "c2": two_threads}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cases", type=int, default=64, help="cases per batch")
@@ -269,9 +304,11 @@ def main() -> int:
     python_loop(loop_cases[:1])
     # interleaved round by round (bench/timing.py), wall time: the batched kernel runs on
     # several threads, and a rate is what a user waits for
+    c_threads = c_on_threads(crossings[0]) if cores >= 2 else {}
     paired = timing.paired({"pack": packing, "k1": kernel_run(1), "k1_alone": kernel_run(1, False),
                             "k2": kernel_run(min(2, cores)),
-                            "pipeline": pipeline, "loop": lambda: python_loop(loop_cases)},
+                            "pipeline": pipeline, "loop": lambda: python_loop(loop_cases),
+                            **c_threads},
                            rounds=args.repeats, warmup=0)
     timings = {k: paired.of(k, "wall")
                for k in ("pack", "k1", "k1_alone", "k2", "pipeline", "loop")}
@@ -314,6 +351,14 @@ def main() -> int:
     row("batched kernel, 2 threads [crossings/s]", both("k2"))
     mid, low = speedup("k2", "k1")
     row("  2 threads / 1 thread", f"{mid:.2f} (min {low:.2f})", ">= 1.8", mid >= 1.8)
+    if c_threads:
+        ratios = [t1 / t2 for t1, t2 in zip(paired.of("c1", "wall"), paired.of("c2", "wall"),
+                                            strict=True)]
+        row("  the machine's two-core scaling: the hand-written C, 2 threads / 1 thread "
+            "(independent crossings)", f"{statistics.median(ratios):.2f} "
+            f"(min {min(ratios):.2f})")
+    else:
+        row("  the machine's two-core scaling: not measured (no C compiler, or one core)", "-")
     row("packing (initial states, Wk sections) per case [ms]",
         f"{1e3 * t['pack'] / args.cases:.2f}")
     row("sweep pipeline (prepare + batch.run), 2 threads [crossings/s]", both("pipeline"))
