@@ -351,12 +351,10 @@ def main() -> int:
     row("batched kernel, 2 threads [crossings/s]", both("k2"))
     mid, low = speedup("k2", "k1")
     row("  2 threads / 1 thread", f"{mid:.2f} (min {low:.2f})", ">= 1.8", mid >= 1.8)
-    if c_threads:
-        ratios = [t1 / t2 for t1, t2 in zip(paired.of("c1", "wall"), paired.of("c2", "wall"),
-                                            strict=True)]
+    if c_threads:  # the same work on both sides: one thread's time / two threads'
+        low, mid = paired.ratio("c1", "c2", "wall")
         row("  the machine's two-core scaling: the hand-written C, 2 threads / 1 thread "
-            "(independent crossings)", f"{statistics.median(ratios):.2f} "
-            f"(min {min(ratios):.2f})")
+            "(independent crossings)", f"{mid:.2f} (min {low:.2f})")
     else:
         row("  the machine's two-core scaling: not measured (no C compiler, or one core)", "-")
     row("packing (initial states, Wk sections) per case [ms]",

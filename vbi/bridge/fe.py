@@ -233,15 +233,14 @@ def _lanczos_modes(K, M, n: int) -> np.ndarray:
 
     size = K.shape[0]
     start = np.random.default_rng(0).standard_normal(size)  # reproducible
-    bands = max(_bands_above(K), _bands_above(M))  # 3 for a beam in the (w, theta) order
-    stiffness = _upper_bands(K, bands)
+    bands, (stiffness, mass) = _band_storage(K, M)  # 3 bands for a beam in (w, theta) order
     try:
         factor = np.asfortranarray(scipy.linalg.cholesky_banded(stiffness, check_finite=False))
     except np.linalg.LinAlgError:
         _, vectors = scipy.sparse.linalg.eigsh(K.tocsc(), k=n, M=M.tocsc(), sigma=0.0,
                                                which="LM", v0=start)
         return vectors
-    mass = np.asfortranarray(_upper_bands(M, bands))
+    mass = np.asfortranarray(mass)
 
     def standard_form(y):
         """A y = U^-T (M (U^-1 y))"""
@@ -256,23 +255,21 @@ def _lanczos_modes(K, M, n: int) -> np.ndarray:
     return vectors
 
 
-def _bands_above(A) -> int:
-    """Bands of stored entries above the diagonal of a sparse matrix."""
-    coo = A.tocoo()
-    return int(max(0, (coo.col - coo.row).max())) if coo.nnz else 0
-
-
-def _upper_bands(A, bands: int) -> np.ndarray:
-    """LAPACK's upper band storage (bands + 1, size) of a symmetric sparse matrix with at
-    most `bands` bands above the diagonal."""
-    coo = A.tocoo()  # no duplicate entries: K and M are CSR
-    upper = coo.col >= coo.row
-    rows, cols = coo.row[upper], coo.col[upper]
-    if cols.size and (cols - rows).max() > bands:
-        raise ValueError(f"a matrix with more than {bands} bands above its diagonal")
-    banded = np.zeros((bands + 1, A.shape[0]))
-    banded[bands + rows - cols, cols] = coo.data[upper]
-    return banded
+def _band_storage(*matrices) -> tuple[int, list[np.ndarray]]:
+    """(b, each matrix in LAPACK's upper band storage (b + 1, size)) of symmetric sparse
+    matrices, b the most bands above the diagonal that any of them holds."""
+    upper = []
+    for A in matrices:
+        coo = A.tocoo()  # no duplicate entries: K and M are CSR
+        kept = coo.col >= coo.row
+        upper.append((coo.row[kept], coo.col[kept], coo.data[kept]))
+    bands = max((int((cols - rows).max()) for rows, cols, _ in upper if cols.size), default=0)
+    stored = []
+    for (rows, cols, data), A in zip(upper, matrices, strict=True):
+        banded = np.zeros((bands + 1, A.shape[0]))
+        banded[bands + rows - cols, cols] = data
+        stored.append(banded)
+    return bands, stored
 
 
 def _stiffness_pattern(h):
