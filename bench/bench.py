@@ -130,6 +130,19 @@ def rk4_call(c):
                                 contact, events, states, accelerations, outputs)
 
 
+def road_then_kernel(c):
+    """The floor of a cold crossing: its road table computed from its harmonics (what
+    road.shared_table computes on a miss: the same span, margin and contact length), then
+    the kernel alone on arrays allocated beforehand; no other set-up."""
+    kernel = rk4_call(c)
+    road = c.scenario.road
+
+    def call():
+        road_module.road_table(c.harmonics, *c.road_span, road.contact_length, margin=1.0)
+        kernel()
+    return call
+
+
 def ratio_text(t: timing.Timings, a, b, clock="thread") -> str:
     low, mid = t.ratio(a, b, clock)
     return f"{mid:.2f} (min {low:.2f})"
@@ -319,13 +332,17 @@ def crossing_against_kernel():
     """One default crossing end to end vs the kernel alone, and where the rest goes."""
     s = Scenario()  # the paper's scenario: what `vbi simulate` runs by default
     c = vbi.Crossing(s)
-    t = timing.paired({"crossing": lambda: vbi.Crossing(s).run(), "kernel": rk4_call(c)},
+    t = timing.paired({"crossing": lambda: vbi.Crossing(s).run(), "kernel": rk4_call(c),
+                       "road and kernel": road_then_kernel(c)},
                       rounds=ROUNDS, before=clear_caches)
     steps = c.time.size - 1
     row("2", f"default crossing: Crossing(scenario).run() / kernel rk4 alone ({steps} steps; "
         f"{t.median('crossing') * 1e3:.2f} ms vs {t.median('kernel') * 1e3:.2f} ms)",
         ratio_text(t, "crossing", "kernel"), f"<= {CROSSING_TARGET}",
         verdict(t.ratio("crossing", "kernel")[1] <= CROSSING_TARGET))
+    row("2", "  floor: the crossing's road table (cold) then the kernel, no other set-up / "
+        f"kernel alone ({t.median('road and kernel') * 1e3:.2f} ms)",
+        ratio_text(t, "road and kernel", "kernel"))
     process_over_thread = t.median("crossing", "process") / t.median("crossing")
     row("2", "  crossing: process CPU / thread CPU (> 1: other threads work, e.g. BLAS)",
         f"{process_over_thread:.2f}")
