@@ -131,14 +131,15 @@ def rk4_call(c):
 
 
 def road_then_kernel(c):
-    """The floor of a cold crossing: its road table computed from its harmonics (what
-    road.shared_table computes on a miss: the same span, margin and contact length), then
-    the kernel alone on arrays allocated beforehand; no other set-up."""
+    """The floor of a cold crossing: its road table computed from its harmonics, as the
+    crossing gets it (road.shared_table, which computes it anew: clear_caches runs before
+    each timed call), then the kernel alone on arrays allocated beforehand; no other
+    set-up."""
     kernel = rk4_call(c)
-    road = c.scenario.road
 
     def call():
-        road_module.road_table(c.harmonics, *c.road_span, road.contact_length, margin=1.0)
+        road_module.shared_table(c.scenario.road, c.harmonics, *c.road_span,
+                                 margin=crossing_module.ROAD_MARGIN_M)
         kernel()
     return call
 

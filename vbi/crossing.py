@@ -31,6 +31,8 @@ from .result import Result
 #: past them (or past a bridge deflection of its own length) the state is not physical
 VEHICLE_DISPLACEMENT_LIMIT = 100.0
 RATE_LIMIT = 1e4
+#: m of road table beyond the contacts' reach at each end (`Crossing.road_span`)
+ROAD_MARGIN_M = 1.0
 #: tyre switches recorded per crossing (unilateral contact)
 MAX_EVENTS = 100_000
 #: bytes per stored sample and state entry (states, accelerations, Result columns, copies)
@@ -171,8 +173,8 @@ class Crossing:
         x_hi = L + scenario.run.run_out + max(offsets) - min(offsets)  # front at t_end
         self.road_span = (x_lo, x_hi)  # m: the contacts' reach, the table's less its margin
         self.road = road_module.shared_table(scenario.road, self.harmonics, *self.road_span,
-                                             margin=1.0)
-        self.road_key = road_module.table_key(scenario.road, *self.road_span, margin=1.0)
+                                             margin=ROAD_MARGIN_M)
+        self.road_key = road_module.table_key(scenario.road, *self.road_span, margin=ROAD_MARGIN_M)
         self.time = motion.step_grid(nodes, scenario.run.dt)
         self.unilateral = scenario.run.contact == "unilateral"
         self._check_stability()
@@ -189,8 +191,9 @@ class Crossing:
         crossing.scenario = scenario
         crossing.harmonics = road_module.realisation(self.harmonics, scenario.road)
         crossing.road = road_module.shared_table(scenario.road, crossing.harmonics,
-                                                 *self.road_span, margin=1.0)
-        crossing.road_key = road_module.table_key(scenario.road, *self.road_span, margin=1.0)
+                                                 *self.road_span, margin=ROAD_MARGIN_M)
+        crossing.road_key = road_module.table_key(scenario.road, *self.road_span,
+                                                  margin=ROAD_MARGIN_M)
         return crossing
 
     # --- checks before the run ----------------------------------------------------------

@@ -31,7 +31,14 @@ from . import budget, motion, stability
 from . import road as road_module
 from .bridge import from_config as bridge_from_config
 from .bridge import output_positions
-from .crossing import BYTES_PER_ENTRY, Crossing, check_steps, static_modal, static_outputs
+from .crossing import (
+    BYTES_PER_ENTRY,
+    ROAD_MARGIN_M,
+    Crossing,
+    check_steps,
+    static_modal,
+    static_outputs,
+)
 from .errors import InputError
 from .kernels import call_logged, load, parameter_array, scenario_values
 from .params import VEHICLES, Scenario, Section, section_fields
@@ -300,7 +307,7 @@ class Traffic:
         x_hi = crossing.u0 + crossing.speed * self.t_end + 0.5 * crossing.accel * self.t_end**2 \
             + max(crossing.offsets)
         table = road_module.road_table(crossing.harmonics, L - x_hi, L - x_lo,
-                                       self.scenario.road.contact_length, margin=1.0)
+                                       self.scenario.road.contact_length, margin=ROAD_MARGIN_M)
         return reversed_table(table, L)
 
     # --- checks -------------------------------------------------------------------------
