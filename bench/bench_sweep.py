@@ -114,7 +114,7 @@ MILLION = ROOT / "examples" / "million.toml"
 SWEEP_ON = ("import os, sys; os.sched_setaffinity(0, {int(c) for c in sys.argv[1].split(',')}); "
             f"sys.path.insert(0, {str(Path(__file__).resolve().parent)!r}); import timing; "
             "timing.sample_tree_rss(sys.argv[2]); "
-            "from vbi.cli import main; sys.exit(main(sys.argv[3:]))")
+            "from vbi.cli import console; sys.exit(console(sys.argv[3:]))")
 
 
 def scaled_study(folder: Path, realisations: int, common: bool = True) -> Path:

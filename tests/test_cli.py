@@ -146,3 +146,19 @@ def test_config_prints_toml_that_loads_back(tmp_path, capsys):
     assert main(["config", str(path)]) == 0
     assert capsys.readouterr().out == text
     assert 'class = "B"' in text and "[N m^2]" in text
+
+
+def test_the_vbi_script_is_main_then_its_heap_left_to_the_os():
+    """pyproject's `vbi` script is cli.console: main's exit code, then gc.freeze so the
+    interpreter's exit does not walk numba's and SciPy's objects (0.1-0.3 s a command)."""
+    from importlib.metadata import entry_points
+
+    (script,) = [e for e in entry_points(group="console_scripts") if e.name == "vbi"]
+    assert script.value == "vbi.cli:console"
+    code = ("import gc, sys; from vbi.cli import console; "
+            "codes = [console(['models']), console(['simulate', '--set', 'bridge.L=-1'])]; "
+            "print(codes, gc.get_freeze_count() > 1000)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=300)
+    assert done.stdout.splitlines()[-1] == "[0, 2] True", done.stderr
+    assert done.stderr.startswith("vbi: error: bridge.L")

@@ -14,6 +14,7 @@ share of the bridge's own part).
 
 import math
 import os
+import sys
 
 import numpy as np
 import pytest
@@ -260,6 +261,20 @@ def test_reproduce_writes_everything_or_leaves_the_old_folder_untouched(tmp_path
     row = find(done["rows"], "A", PAPER_EI)
     assert row["realisations"] == 2
     assert sorted(p.name for p in tmp_path.iterdir()) == ["figures"]
+
+
+def test_reproduce_without_tqdm_is_refused_in_one_line_before_any_work(tmp_path, capsys,
+                                                                      monkeypatch):
+    """`make simulate` installs no study extra: `vbi reproduce` names tqdm (its progress
+    bar) and the extra in one line, exit 2, and writes nothing."""
+    from vbi.cli import main
+
+    monkeypatch.setitem(sys.modules, "tqdm", None)  # find_spec and import: not there
+    assert main(["reproduce", "--out", str(tmp_path / "figures")]) == 2
+    err = capsys.readouterr().err
+    assert err == ("vbi: error: vbi reproduce needs tqdm, which is not installed; install it "
+                   "with pip install 'vbi[study]'\n")
+    assert list(tmp_path.iterdir()) == []
 
 
 @pytest.mark.parametrize("other_thread, method", [(False, "fork"), (True, "forkserver")])

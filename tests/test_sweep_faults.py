@@ -1031,3 +1031,57 @@ def test_an_output_that_could_not_be_written_is_refused_before_any_work(tmp_path
         capsys.readouterr().err)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["folder.parquet", "results.parquet",
                                                          "study.toml"]
+
+
+@pytest.mark.parametrize("missing, option, needs", [
+    (("tqdm",), [], "vbi sweep needs tqdm, which is not installed; install it with "
+                    "pip install 'vbi[study]'"),
+    (("pyarrow", "pandas"), [], "vbi sweep needs pyarrow and pandas, which are not installed; "
+                                "install them with pip install 'vbi[study]'"),
+    (("distributed",), ["--workers", "2"], "--workers needs distributed, which is not "
+                                           "installed; install it with pip install 'vbi[study]'"),
+    (("distributed",), ["--scheduler", "tcp://127.0.0.1:8786"], "--scheduler needs distributed"),
+])
+def test_a_sweep_without_the_study_extra_is_refused_before_anything_is_written(
+        tmp_path, capsys, monkeypatch, missing, option, needs):
+    """What `make simulate` installs has no study extra: `vbi sweep` names the packages it
+    lacks and the extra in one line (exit 2), before the study is read: no lock, no parts
+    folder (it used to end in a ModuleNotFoundError at the progress bar, its parts begun)."""
+    for module in missing:
+        monkeypatch.setitem(sys.modules, module, None)  # find_spec and import: not there
+    path = write(tmp_path, "study.toml", STUDY)
+    out = tmp_path / "results.parquet"
+    assert main(["sweep", str(path), "--out", str(out), "--quiet", *option]) == 2
+    assert needs in one_line(capsys.readouterr().err)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study.toml"]
+
+
+def test_the_sweep_freezes_its_heap_for_the_run_only(reference, tmp_path, monkeypatch):
+    """The objects alive after the validation are kept out of the collector while the
+    chunks run (a full collection skips them; forked workers do not write to the pages
+    they share), and given back when the sweep ends: a process that runs sweeps one after
+    another collects their garbage as before; a caller's own freeze is left alone."""
+    import gc
+
+    seen = []
+    execute_before = sweep._execute
+
+    def watching(*args, **kwargs):
+        seen.append(gc.get_freeze_count())
+        return execute_before(*args, **kwargs)
+
+    monkeypatch.setattr(sweep, "_execute", watching)
+    path, table, _ = reference
+    assert gc.get_freeze_count() == 0
+    out = tmp_path / "again.parquet"
+    assert main(["sweep", str(path), "--out", str(out), "--quiet"]) == 0
+    assert seen and min(seen) > 1000 and gc.get_freeze_count() == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), table)
+    gc.freeze()
+    try:
+        frozen = gc.get_freeze_count()
+        with processes.frozen_heap():
+            assert gc.get_freeze_count() == frozen
+        assert gc.get_freeze_count() == frozen
+    finally:
+        gc.unfreeze()

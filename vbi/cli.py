@@ -7,6 +7,7 @@ exit code 2, and nothing written.
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import logging
 import os
@@ -264,5 +265,15 @@ def main(argv=None) -> int:
         budget.set_memory_budget(None)
 
 
+def console(argv=None) -> int:
+    """The `vbi` command (pyproject's script): `main`, then the objects alive at its end
+    frozen (gc.freeze), so that the interpreter's exit skips them in its full collections
+    (numba's and SciPy's objects: 0.1 to 0.3 s of every command, measured); the operating
+    system frees their memory with the process."""
+    code = main(argv)
+    gc.freeze()
+    return code
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(console())

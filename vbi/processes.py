@@ -5,6 +5,8 @@ none)."""
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import sys
 
 #: fork the worker processes (Linux): they inherit this process's imports, kernel modules
@@ -48,3 +50,21 @@ def context(preload: list[str]):
         server.set_forkserver_preload(preload)
         return server
     return multiprocessing.get_context("spawn")
+
+
+@contextlib.contextmanager
+def frozen_heap():
+    """The objects alive now kept out of the garbage collector's generations (gc.freeze)
+    for the block, and given back after it (gc.unfreeze; left alone if the caller had
+    frozen some). A full collection then skips numba's, SciPy's and the study's objects
+    (60 to 90 ms each after a sweep's validation, two or three a sweep), and a forked
+    worker's collections do not write to the pages it shares with its parent (Python's
+    `gc` documentation: freeze before fork)."""
+    mine = gc.get_freeze_count() == 0
+    if mine:
+        gc.freeze()
+    try:
+        yield
+    finally:
+        if mine:
+            gc.unfreeze()

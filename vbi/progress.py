@@ -10,9 +10,12 @@ from __future__ import annotations
 import functools
 import sys
 
+from .errors import require
+
 
 @functools.cache
 def _bar_class():
+    require("a progress bar", "study", "tqdm")
     from tqdm import tqdm
 
     class Bar(tqdm):

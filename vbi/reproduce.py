@@ -28,9 +28,9 @@ import numpy as np
 
 from . import comfort
 from .crossing import Crossing
-from .errors import InputError
+from .errors import InputError, require
 from .params import Scenario
-from .processes import context
+from .processes import context, frozen_heap
 from .progress import progress_bar
 from .result import output_names
 from .study_cases import (
@@ -104,24 +104,26 @@ def crossing_metrics(case: Case) -> dict:
 
 def run_cases(cases, jobs: int = 1, progress: bool = True) -> list[dict]:
     """crossing_metrics of each case, in order; `jobs` processes (vbi.processes.context:
-    forked where that is safe); tqdm bar on stderr."""
+    forked where that is safe, the heap frozen while they run: vbi.processes.frozen_heap);
+    tqdm bar on stderr."""
     bar = progress_bar(total=len(cases), desc="crossings", unit="run", disable=not progress,
                        smoothing=0.1)
-    try:
-        if jobs <= 1:
-            out = []
-            for case in cases:
-                out.append(crossing_metrics(case))
-                bar.update()
-            return out
-        with context(["vbi.reproduce"]).Pool(jobs) as pool:
-            out = []
-            for metrics in pool.imap(crossing_metrics, cases, chunksize=16):
-                out.append(metrics)
-                bar.update()
-            return out
-    finally:
-        bar.close()
+    with frozen_heap():
+        try:
+            if jobs <= 1:
+                out = []
+                for case in cases:
+                    out.append(crossing_metrics(case))
+                    bar.update()
+                return out
+            with context(["vbi.reproduce"]).Pool(jobs) as pool:
+                out = []
+                for metrics in pool.imap(crossing_metrics, cases, chunksize=16):
+                    out.append(metrics)
+                    bar.update()
+                return out
+        finally:
+            bar.close()
 
 
 # --- the study ------------------------------------------------------------------------------
@@ -707,6 +709,7 @@ def run(args) -> int:
                          "deviation")
     if args.jobs < 1:
         raise InputError(f"--jobs: {args.jobs} is not allowed; need >= 1")
+    require(f"vbi {COMMAND}", "study", "tqdm")  # its progress bar
     done = reproduce(args.out, seeds=args.seeds, jobs=args.jobs)
     names = ", ".join(OUTPUTS)
     print(f"wrote {names} to {args.out}/ in {done['elapsed_s']:.1f} s")

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
+from .errors import InputError, require
 from .files import atomic_write, atomic_write_text, check_readable, check_writable, read_text
 
 
@@ -431,14 +431,11 @@ def check_output(path, field: str = "--out") -> Path:
 
 
 def _require(module: str, what: str):
-    """Import an optional package; one-line InputError naming the `io` extra if missing."""
+    """Import an optional package of the `io` extra; a one-line InputError if missing."""
     import importlib
 
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        raise InputError(f"{what} needs {module}, which is not installed; install it with "
-                         "pip install 'vbi[io]'") from None
+    require(what, "io", module)
+    return importlib.import_module(module)
 
 
 def matlab_names(names) -> dict[str, str]:

@@ -50,8 +50,9 @@ import numpy as np
 
 from . import __version__, budget, kernels
 from . import study as study_module
-from .errors import InputError, SimulationError
+from .errors import InputError, SimulationError, require
 from .files import check_writable
+from .processes import frozen_heap
 from .sweep_parts import Assembly, OutputLock, Parts, close_inherited_locks, finished, note
 
 COMMAND = "sweep"
@@ -535,6 +536,11 @@ def _check_arguments(args) -> None:
         raise InputError(f"--workers: {args.workers} is not allowed; it must be >= 1")
     if args.max_cases < 1:
         raise InputError(f"--max-cases: {args.max_cases} is not allowed; it must be >= 1")
+    require(f"vbi {COMMAND}", "study", "pyarrow", "pandas", "tqdm")  # the parts, CSV, bar
+    if args.workers is not None:  # a local Dask cluster, with temporary TLS credentials
+        require("--workers", "study", "distributed", "cryptography")
+    if args.scheduler is not None:
+        require("--scheduler", "study", "distributed")
     budget.set_memory_budget(args.max_memory)
     if args.scheduler is not None:
         from .sweep_cluster import check_address, security_for
@@ -601,6 +607,7 @@ def _run_locked(args, study, out: Path, workers, requested_chunk: int, started) 
         else:  # validated when it began: what a case needs, from its corners and a sample
             needs = validate(study, 1, limit=16)
         memory = None if args.scheduler else check_memory(study, needs, workers, requested_chunk)
+        cleanup.enter_context(frozen_heap())  # the validated study's objects, and numba's
         if processes:  # once the study is validated and fits: forked, they start warm
             pool = start_processes(study, processes)
             cleanup.callback(pool.shutdown, wait=True, cancel_futures=True)
