@@ -1038,6 +1038,7 @@ def test_an_output_that_could_not_be_written_is_refused_before_any_work(tmp_path
                     "pip install 'vbi[study]'"),
     (("pyarrow", "pandas"), [], "vbi sweep needs pyarrow and pandas, which are not installed; "
                                 "install them with pip install 'vbi[study]'"),
+    (("pyarrow", "pandas", "tqdm"), [], "vbi sweep needs pyarrow, pandas and tqdm, which are"),
     (("distributed",), ["--workers", "2"], "--workers needs distributed, which is not "
                                            "installed; install it with pip install 'vbi[study]'"),
     (("distributed",), ["--scheduler", "tcp://127.0.0.1:8786"], "--scheduler needs distributed"),

@@ -20,6 +20,7 @@ def require(what: str, extra: str, *modules: str) -> None:
     missing = [m for m in modules if importlib.util.find_spec(m) is None]
     if missing:
         one = len(missing) == 1
-        raise InputError(f"{what} needs {' and '.join(missing)}, which {'is' if one else 'are'} "
+        names = missing[0] if one else f"{', '.join(missing[:-1])} and {missing[-1]}"
+        raise InputError(f"{what} needs {names}, which {'is' if one else 'are'} "
                          f"not installed; install {'it' if one else 'them'} with "
                          f"pip install 'vbi[{extra}]'")
