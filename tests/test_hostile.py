@@ -416,6 +416,7 @@ def test_oversized_run_is_refused_before_it_allocates(argv, field, kind, budget_
     assert lines[0].startswith(f"vbi: error: {field}: "), outcome
     if kind == "budget":
         assert "would need about" in lines[0], outcome
+        assert " of 1 columns" not in lines[0], outcome  # the time grid says so
         assert "the memory budget is 64 MiB (--max-memory)" in lines[0], outcome
     else:
         assert "is not allowed; it must be" in lines[0], outcome

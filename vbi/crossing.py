@@ -206,7 +206,8 @@ class Crossing:
             + 7 * len(self.output_x) + self.kernel.N_CONTACTS + 3 if histories else 1
 
         def what():
-            return (f"{steps:.3g} steps of {entries} columns ({self.t_end:.4g} s of "
+            kept = f"steps of {entries} columns" if histories else "steps of the time grid"
+            return (f"{steps:.3g} {kept} ({self.t_end:.4g} s of "
                     f"{self.bridge.length + s.run.approach + s.run.run_out:.4g} m at "
                     f"{s.vehicle.speed_kmh:g} km/h, run.dt = {s.run.dt:g} s)")
 
