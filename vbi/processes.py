@@ -13,7 +13,7 @@ import sys
 #: and numba's CPU target (a sweep's validation has set them up). From a forkserver a
 #: sweep's worker took 0.6 s to start and 0.7 s more for its first chunk (numba's first
 #: dispatch); the 8000 cases of bench_sweep.py's whole command on 2 cores: 4.0 against
-#: 4.6 s wall (median of 8 paired runs, farm-bench)
+#: 4.6 s wall (median of 8 paired whole-process runs)
 FORK = sys.platform.startswith("linux")
 
 
