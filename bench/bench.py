@@ -132,14 +132,13 @@ def rk4_call(c):
 
 def road_then_kernel(c):
     """The floor of a cold crossing: its road table computed from its harmonics, as the
-    crossing gets it (road.shared_table, which computes it anew: clear_caches runs before
-    each timed call), then the kernel alone on arrays allocated beforehand; no other
-    set-up."""
+    crossing gets it (Crossing.road_for: road.shared_table, which computes it anew:
+    clear_caches runs before each timed call), then the kernel alone on arrays allocated
+    beforehand; no other set-up."""
     kernel = rk4_call(c)
 
     def call():
-        road_module.shared_table(c.scenario.road, c.harmonics, *c.road_span,
-                                 margin=crossing_module.ROAD_MARGIN_M)
+        c.road_for(c.scenario.road, c.harmonics)
         kernel()
     return call
 

@@ -172,9 +172,7 @@ class Crossing:
         x_lo = values["u0"] + min(offsets)  # rear contact at t = 0
         x_hi = L + scenario.run.run_out + max(offsets) - min(offsets)  # front at t_end
         self.road_span = (x_lo, x_hi)  # m: the contacts' reach, the table's less its margin
-        self.road = road_module.shared_table(scenario.road, self.harmonics, *self.road_span,
-                                             margin=ROAD_MARGIN_M)
-        self.road_key = road_module.table_key(scenario.road, *self.road_span, margin=ROAD_MARGIN_M)
+        self.road, self.road_key = self.road_for(scenario.road, self.harmonics)
         self.time = motion.step_grid(nodes, scenario.run.dt)
         self.unilateral = scenario.run.contact == "unilateral"
         self._check_stability()
@@ -190,11 +188,14 @@ class Crossing:
         crossing = copy.copy(self)
         crossing.scenario = scenario
         crossing.harmonics = road_module.realisation(self.harmonics, scenario.road)
-        crossing.road = road_module.shared_table(scenario.road, crossing.harmonics,
-                                                 *self.road_span, margin=ROAD_MARGIN_M)
-        crossing.road_key = road_module.table_key(scenario.road, *self.road_span,
-                                                  margin=ROAD_MARGIN_M)
+        crossing.road, crossing.road_key = self.road_for(scenario.road, crossing.harmonics)
         return crossing
+
+    def road_for(self, road, harmonics) -> tuple:
+        """(the kernel's road table of `harmonics` over road_span and ROAD_MARGIN_M beyond
+        each end, its key): road.shared_table, which keeps the tables of common roads."""
+        return (road_module.shared_table(road, harmonics, *self.road_span, margin=ROAD_MARGIN_M),
+                road_module.table_key(road, *self.road_span, margin=ROAD_MARGIN_M))
 
     # --- checks before the run ----------------------------------------------------------
     def _check_size(self, histories: bool = True) -> None:
